@@ -1,0 +1,12 @@
+# contourlab-cli: the engine headless (contract: SPEC section 9, docs/cli.md).
+add_executable(contourlab-cli
+  main.cpp
+  cli_util.cpp
+  cmd_run.cpp
+  cmd_study.cpp
+  cmd_gcode.cpp
+  cmd_cutting.cpp
+)
+target_link_libraries(contourlab-cli PRIVATE contourlab_core)
+contourlab_warnings(contourlab-cli)
+install(TARGETS contourlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

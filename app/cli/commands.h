@@ -1,0 +1,13 @@
+// The subcommands of contourlab-cli; each returns the process exit code.
+#pragma once
+
+#include "cli_util.h"
+
+namespace cl::cli {
+
+int cmdRun(const Args& args);      // run SCENARIO.json --out DIR
+int cmdStudy(const Args& args);    // study STUDY.json --out DIR
+int cmdGcode(const Args& args);    // gcode FILE --segments | --summary
+int cmdCutting(const Args& args);  // cutting identify|fit|forces ...
+
+}  // namespace cl::cli

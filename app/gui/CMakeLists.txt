@@ -1,0 +1,1 @@
+# the GUI (issue 7) lands here

@@ -1,0 +1,86 @@
+// Contour-error models (seed 001 section III-IV, seed 002 section 2).
+//
+// Sign convention (SPEC section 9): the estimate follows eps = e . n with
+// e = reference - tool and n the left normal of the path, i.e. it is positive when
+// the tool is right of the direction of travel in XY. `dir` holds the direction
+// gains (K_rx, K_ry[, K_rz]) of seed 001 Table 1 that a cross-coupled controller
+// uses to split its correction among the axes.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "params/param.h"
+#include "sim/sample.h"
+
+namespace cl {
+
+struct ContourEstimate {
+  double eps = 0.0;            // signed contour-error estimate, mm
+  Vec3 dir = Vec3::Zero();     // direction gains K_r (seed 001 Table 1)
+  Vec3 vec = Vec3::Zero();     // estimated error vector tool -> path where the model has one
+};
+
+struct EstimatorContext {
+  const geo::Curve* curve = nullptr;  // the true path
+  double T = 1e-3;
+  int naxes = 2;
+  // All reference knot points of the run and their curve parameters. A causal
+  // estimator reads only indices <= the current sample's k.
+  const std::vector<Vec3>* knots = nullptr;
+  const std::vector<double>* knotU = nullptr;
+};
+
+// Recorded run data a batch evaluation reads (structure of arrays, one entry per sample).
+struct TraceView {
+  std::size_t n = 0;
+  int naxes = 2;
+  double T = 1e-3;
+  const double* t = nullptr;
+  const double* ref[3] = {nullptr, nullptr, nullptr};
+  const double* refVel[3] = {nullptr, nullptr, nullptr};
+  const double* refAcc[3] = {nullptr, nullptr, nullptr};
+  const double* refU = nullptr;
+  const double* pos[3] = {nullptr, nullptr, nullptr};  // measured positions
+  SampleState sample(std::size_t k) const;
+};
+
+class ContourEstimator {
+ public:
+  virtual ~ContourEstimator() = default;
+  virtual std::string_view name() const = 0;
+  virtual bool supports3D() const = 0;
+  virtual void reset(const EstimatorContext& ctx) = 0;
+  virtual ContourEstimate update(const SampleState& s) = 0;
+  // Evaluates a finished run in one call (after reset()); eps.size() == trace.n.
+  // Implementations loop over their own non-virtual update (see EstimatorBase).
+  virtual void runBatch(const TraceView& trace, std::vector<double>& eps) = 0;
+};
+
+// Implements runBatch() by calling Derived::estimate() without virtual dispatch.
+template <class Derived>
+class EstimatorBase : public ContourEstimator {
+ public:
+  ContourEstimate update(const SampleState& s) final { return self().estimate(s); }
+  void runBatch(const TraceView& trace, std::vector<double>& eps) final {
+    eps.resize(trace.n);
+    for (std::size_t k = 0; k < trace.n; ++k) eps[k] = self().estimate(trace.sample(k)).eps;
+  }
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+using EstimatorFactory = std::unique_ptr<ContourEstimator> (*)(const ParamValues&);
+struct EstimatorEntry {
+  const ModelDesc* desc;
+  EstimatorFactory make;
+};
+// The one table of estimators: tangent, circle, velocity, vector_estimate,
+// knot_point, parametric.
+const std::vector<EstimatorEntry>& estimatorTable();
+std::vector<const ModelDesc*> estimatorDescs();
+std::unique_ptr<ContourEstimator> makeEstimator(const ModelConfig& cfg);
+
+}  // namespace cl

@@ -1,0 +1,56 @@
+// Factories for every path type. Each throws GeometryError on degenerate input.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "geometry/curve.h"
+
+namespace cl::geo {
+
+std::unique_ptr<Curve> makeLine(const Vec3& from, const Vec3& to);
+
+// Circular arc, full circle (|sweep| = 2*pi*turns) or helix, in the plane spanned by
+// the orthonormal axes e1, e2 (e.g. X, Y for G17; Z, X for G18; Y, Z for G19):
+//   p(phi) = center + R (cos phi e1 + sin phi e2) + rise * (phi - start) / sweep * (e1 x e2)
+// for phi from `start` to `start + sweep` (sweep > 0 is counter-clockwise about e1 x e2).
+struct ArcSpec {
+  Vec3 center = Vec3::Zero();
+  Vec3 e1 = Vec3::UnitX();
+  Vec3 e2 = Vec3::UnitY();
+  double radius = 1.0;
+  double start = 0.0;  // rad
+  double sweep = 0.0;  // rad, signed, nonzero
+  double rise = 0.0;   // mm along e1 x e2 over the whole sweep (helix)
+};
+std::unique_ptr<Curve> makeArc(const ArcSpec& spec);
+
+// y = a (x - h)^2 + k for x from xFrom to xTo (either order: travel goes from xFrom to xTo).
+std::unique_ptr<Curve> makeParabola(double a, double h, double k, double xFrom, double xTo);
+
+// Involute of the circle of radius `baseRadius` about `center`, roll angle from
+// `fromRad` to `toRad` (both >= 0):  p = c + r (cos t + t sin t, sin t - t cos t).
+std::unique_ptr<Curve> makeInvolute(const Vec3& center, double baseRadius, double fromRad, double toRad);
+
+// Bezier curve of any degree (points.size() - 1 >= 1), u in [0, 1].
+std::unique_ptr<Curve> makeBezier(const std::vector<Vec3>& points);
+
+// B-spline of the given degree; `knots` empty = clamped uniform. Knots must be
+// non-decreasing with size = points + degree + 1.
+std::unique_ptr<Curve> makeBSpline(int degree, const std::vector<Vec3>& points,
+                                   const std::vector<double>& knots = {});
+
+// NURBS: weights > 0, one per point; same knot rules as makeBSpline.
+std::unique_ptr<Curve> makeNurbs(int degree, const std::vector<Vec3>& points,
+                                 const std::vector<double>& weights, const std::vector<double>& knots);
+
+// Straight segments with sharp corners through >= 2 points (repeated points are an error).
+std::unique_ptr<Curve> makePolyline(const std::vector<Vec3>& points);
+
+// Pieces joined end to start; a gap larger than `gapTol` (mm) is a GeometryError
+// naming the joint (key "segments", index of the later piece). Parameter: piece i
+// covers u in [i, i + 1]. `info` is empty or one entry per piece.
+std::unique_ptr<Curve> makeComposite(std::vector<std::unique_ptr<Curve>> pieces,
+                                     std::vector<SegmentInfo> info = {}, double gapTol = 1e-6);
+
+}  // namespace cl::geo

@@ -1,0 +1,3 @@
+target_sources(contourlab_core PRIVATE
+  param.cpp
+)

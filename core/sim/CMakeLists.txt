@@ -1,0 +1,1 @@
+# Sources of core/sim: target_sources(contourlab_core PRIVATE file.cpp ...)

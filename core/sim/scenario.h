@@ -1,0 +1,50 @@
+// A scenario: everything one simulation run needs, as plain data. Read from and
+// written to the scenario JSON of SPEC section 9 by core/io/scenario_io.h; edited
+// by the GUI panels; run by core/sim/simulation.h.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "params/param.h"
+#include "util/json_doc.h"
+
+namespace cl {
+
+struct AxisSpec {
+  std::string name;        // "x", "y" or "z"
+  ModelConfig plant;       // plantTable()
+  ModelConfig controller;  // axisControllerTable()
+  ParamValues sensor;      // sensorDesc(): encoder resolution, noise, backlash
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  ParamValues sim;   // simulationDesc(): sampling_time_s, iterations, settle_time_s, ...
+  Json path;         // the "path" object as written (validated by the path builder)
+  std::string baseDir;   // folder that relative file names in `path` are resolved against
+  ParamValues feed;  // feedDesc(): rate_mm_s, profile, accel_mm_s2, jerk_mm_s3, interpolation ...
+  std::vector<AxisSpec> axes;  // 2 (x, y) or 3 (x, y, z), in that order
+  std::string estimator = "none";  // contour.estimator: the model the controller uses
+  ParamValues estimatorParams;     // contour.estimator_params
+  ModelConfig contourController{"none", {}};  // contour.controller
+  std::vector<std::string> compareEstimators;
+  ParamValues disturbance;  // disturbanceDesc(): cutting force of seed 001 eqs 3-5
+  Json cutting;             // disturbance.cutting (end-mill model, issue 5), null if none
+  Json paper;               // the paper's numbers, printed beside ours; null if none
+  Json extra;               // keys owned by later features (e.g. "neuro_weights"), passed through
+
+  double T() const { return sim.get("sampling_time_s"); }
+  int iterations() const { return static_cast<int>(sim.get("iterations")); }
+  int naxes() const { return static_cast<int>(axes.size()); }
+};
+
+// Parameter descriptions of the scenario's own blocks (the model blocks use the
+// tables of their families).
+const ModelDesc& simulationDesc();
+const ModelDesc& feedDesc();
+const ModelDesc& sensorDesc();
+const ModelDesc& disturbanceDesc();
+
+}  // namespace cl

@@ -1,0 +1,87 @@
+// The simulation engine: runs a scenario to a trace and metrics. Used the same
+// way by the CLI, the GUI worker thread, the study runner and the tests.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/curve.h"
+#include "sim/scenario.h"
+
+namespace cl {
+
+// One row per sample of the last pass (structure of arrays).
+struct Trace {
+  int naxes = 2;
+  std::vector<double> t;
+  std::vector<double> ref[3], refVel[3], refAcc[3];
+  std::vector<double> refU;
+  std::vector<double> pos[3];   // true table positions
+  std::vector<double> meas[3];  // measured positions (equal to pos without sensor effects)
+  std::vector<double> err[3];   // tracking errors ref - meas
+  std::vector<double> u[3];     // control effort (plant input after saturation)
+  std::vector<double> epsReal;        // distance to the true path, >= 0
+  std::vector<double> epsRealSigned;  // SPEC sign convention
+  std::vector<double> nearestU;       // parameter of the nearest path point
+  std::vector<double> epsControl;     // estimate used by the contour controller (0 if none)
+  struct Model {
+    std::string name;
+    std::vector<double> eps;
+  };
+  std::vector<Model> models;  // compare_estimators, in scenario order
+  std::size_t size() const { return t.size(); }
+};
+
+struct ErrorStats {
+  double peak = 0, mean = 0, rms = 0, ise = 0;  // ise = sum of squares (mm^2), seed 001
+};
+
+struct PassMetrics {
+  int pass = 0;  // 1-based
+  ErrorStats contour;
+};
+
+struct Metrics {
+  std::size_t samples = 0;
+  ErrorStats contour;                  // real contour error, last pass
+  ErrorStats tracking[3];              // per axis
+  double effortRms[3] = {0, 0, 0};
+  double effortPeak[3] = {0, 0, 0};
+  struct EstimatorScore {
+    std::string name;
+    double peakDiff = 0, iseDiff = 0;  // of (estimate - real signed), seed 001 Tables 3-4
+  };
+  std::vector<EstimatorScore> estimators;
+  std::vector<PassMetrics> iterations;  // one per pass (the learning curve)
+  double pathLength = 0, duration = 0;
+  double maxChordError = 0;  // largest chord error of the knot polygon, mm
+};
+
+struct SimResult {
+  Trace trace;
+  Metrics metrics;
+};
+
+struct SimOptions {
+  // Cooperative cancellation: checked between chunks of samples; throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Progress in [0, 1] over all passes; called from the simulating thread.
+  std::function<void(double)> progress;
+  bool recordTrace = true;  // false: metrics only (studies)
+};
+
+// The path the scenario describes (resolved against scenario.baseDir).
+std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s);
+
+// Runs the scenario. Throws InputError for bad settings, UnstableError when the
+// run diverges, Cancelled when cancelled.
+SimResult simulate(const Scenario& s, const SimOptions& opt = {});
+// Same, with a path already built (the GUI and studies reuse one path).
+SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt = {});
+
+ErrorStats errorStats(const std::vector<double>& e);
+
+}  // namespace cl

@@ -1,0 +1,4 @@
+target_sources(contourlab_core PRIVATE
+  error.cpp
+  json_doc.cpp
+)

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 clone to a running ContourLab: installs what
+# is missing, builds in build/, starts the app on the default scenario.
+# Extra arguments go to the program (e.g. another scenario file).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$ROOT/packaging/setup.sh"
+contourlab_install_packages
+contourlab_build
+BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
+SCENARIO="$ROOT/resources/scenarios/default.json"
+if [ -x "$BUILD_DIR/app/gui/contourlab" ]; then
+  if [ $# -gt 0 ]; then exec "$BUILD_DIR/app/gui/contourlab" "$@"; fi
+  exec "$BUILD_DIR/app/gui/contourlab" "$SCENARIO"
+fi
+OUT="${CONTOURLAB_OUT:-$BUILD_DIR/run-default}"
+if [ $# -gt 0 ]; then SCENARIO="$1"; fi
+exec "$BUILD_DIR/app/cli/contourlab-cli" run "$SCENARIO" --out "$OUT"

@@ -1,0 +1,1 @@
+# resources: scenario presets, data files

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# contourlab_core_test(NAME src...): one GoogleTest executable per area of the core.
+function(contourlab_core_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE contourlab_core GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CONTOURLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+  contourlab_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(cli)
+if(CONTOURLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(CONTOURLAB_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,1 @@
+# CLI golden-file tests

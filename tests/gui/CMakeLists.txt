@@ -1,0 +1,1 @@
+# GUI/Xvfb tests (issues 7, 8)

@@ -1,0 +1,1 @@
+# widgets (issue 7) land here
