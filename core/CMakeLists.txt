@@ -1,16 +1,30 @@
-# contourlab_core: the engine. C++20 + Eigen, no Qt.
-add_library(contourlab_core STATIC)
-add_library(ContourLab::core ALIAS contourlab_core)
-target_include_directories(contourlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(contourlab_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers PkgConfig::DXFLIB Threads::Threads)
-target_compile_features(contourlab_core PUBLIC cxx_std_20)
-contourlab_warnings(contourlab_core)
-set_target_properties(contourlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The engine: C++20 + Eigen, no Qt. One static library per area (cl_<area>), so
+# each area builds and tests on its own; contourlab_core links them all.
+#
+# Area dependencies (no cycles):
+#   util <- geometry <- gcode
+#   util <- plant, cutting
+#   geometry <- motion, estimate <- control
+#   everything <- io, sim
+function(contourlab_area target)
+  cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${target} STATIC ${A_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(${target} PUBLIC ${A_DEPS} PRIVATE ${A_PRIVATE_DEPS})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  contourlab_warnings(${target})
+endfunction()
 
-# Each area lists its own sources (target_sources) so that areas can be worked on
-# independently.
-foreach(area util params geometry motion plant estimate control sim io cutting gcode)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control io sim)
+foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
+endforeach()
+
+add_library(contourlab_core INTERFACE)
+add_library(ContourLab::core ALIAS contourlab_core)
+foreach(area ${CONTOURLAB_AREAS})
+  if(TARGET cl_${area})
+    target_link_libraries(contourlab_core INTERFACE cl_${area})
+  endif()
 endforeach()

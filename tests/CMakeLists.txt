@@ -1,10 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# contourlab_core_test(NAME src...): one GoogleTest executable per area of the core.
+# contourlab_core_test(NAME SOURCES src... [LIBS cl_area...]): one GoogleTest
+# executable per area of the core; LIBS defaults to the whole core.
 function(contourlab_core_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE contourlab_core GTest::gtest GTest::gtest_main GTest::gmock)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LIBS)
+    set(T_LIBS contourlab_core)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CONTOURLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "params/param.h"
+#include "util/param.h"
 
 namespace cl {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "estimate/contour_estimator.h"
-#include "params/param.h"
+#include "util/param.h"
 
 namespace cl {
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "params/param.h"
+#include "util/param.h"
 #include "sim/sample.h"
 
 namespace cl {

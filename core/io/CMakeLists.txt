@@ -1,1 +1,2 @@
-# Sources of core/io: target_sources(contourlab_core PRIVATE file.cpp ...)
+# core/io has no sources yet. When it does, replace this with e.g.
+#   contourlab_area(cl_io SOURCES a.cpp b.cpp DEPS cl_util)

@@ -1,1 +1,2 @@
-# Sources of core/sim: target_sources(contourlab_core PRIVATE file.cpp ...)
+# core/sim has no sources yet. When it does, replace this with e.g.
+#   contourlab_area(cl_sim SOURCES a.cpp b.cpp DEPS cl_util)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "params/param.h"
+#include "util/param.h"
 #include "util/json_doc.h"
 
 namespace cl {
@@ -15,7 +15,7 @@ struct AxisSpec {
   std::string name;        // "x", "y" or "z"
   ModelConfig plant;       // plantTable()
   ModelConfig controller;  // axisControllerTable()
-  ParamValues sensor;      // sensorDesc(): encoder resolution, noise, backlash
+  ParamValues imperfections;  // imperfectionsDesc() (core/plant): backlash, encoder resolution, noise
 };
 
 struct Scenario {
@@ -44,7 +44,6 @@ struct Scenario {
 // tables of their families).
 const ModelDesc& simulationDesc();
 const ModelDesc& feedDesc();
-const ModelDesc& sensorDesc();
 const ModelDesc& disturbanceDesc();
 
 }  // namespace cl

@@ -1,4 +1,3 @@
-target_sources(contourlab_core PRIVATE
-  error.cpp
-  json_doc.cpp
-)
+contourlab_area(cl_util
+  SOURCES error.cpp json_doc.cpp param.cpp
+  DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -1,4 +1,3 @@
 contourlab_core_test(test_util
-  test_json_doc.cpp
-  test_params.cpp
-)
+  SOURCES test_json_doc.cpp test_params.cpp
+  LIBS cl_util)

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "params/param.h"
+#include "util/param.h"
 
 using namespace cl;
 

@@ -1,4 +1,4 @@
-#include "params/param.h"
+#include "util/param.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,3 +1,0 @@
-target_sources(contourlab_core PRIVATE
-  param.cpp
-)
