@@ -5,9 +5,12 @@
 
 #include <QImage>
 #include <QSize>
+#include <QString>
+#include <QSurfaceFormat>
 #include <QWidget>
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -42,6 +45,34 @@ class PathView3D : public QWidget {
   void resetCamera();
   // Renders the current view off-screen at the given size (for export and tests).
   QImage renderImage(const QSize& size);
+
+  // --- Added for issue 8 (export, session files, tests) ---
+  // The OpenGL format VTK needs (3.2 core, depth 24). The application should make it
+  // the default before creating QApplication:
+  //   QSurfaceFormat::setDefaultFormat(cl::gui::PathView3D::defaultSurfaceFormat());
+  static QSurfaceFormat defaultSurfaceFormat();
+  // renderImage(size) saved as PNG; false when rendering or writing failed.
+  bool saveScreenshot(const QString& file, const QSize& size);
+
+  // The camera (parallel projection; parallelScale = half the visible height in mm).
+  struct Camera {
+    std::array<double, 3> position{};
+    std::array<double, 3> focalPoint{};
+    std::array<double, 3> viewUp{};
+    double parallelScale = 1.0;
+  };
+  Camera camera() const;
+  void setCamera(const Camera& c);
+  // Unit direction of projection (from the camera towards the focal point).
+  std::array<double, 3> viewDirection() const;
+
+  double magnification() const;
+  bool micrometres() const;
+  // Samples of the actual path given to setData, and points left after decimation.
+  std::size_t sampleCount() const;
+  std::size_t displayedPointCount() const;
+  // Wall time of the last on-screen frame (VTK render and blit), ms.
+  double lastFrameMs() const;
 
  signals:
   void cameraChanged();
