@@ -1,2 +1,12 @@
-# core/estimate has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_estimate SOURCES a.cpp b.cpp DEPS cl_util)
+# Contour-error models (SPEC section 4): one file per model, one table.
+contourlab_area(cl_estimate
+  SOURCES
+    registry.cpp
+    trace_view.cpp
+    tangent.cpp
+    circle.cpp
+    velocity.cpp
+    vector_estimate.cpp
+    knot_point.cpp
+    parametric.cpp
+  DEPS cl_geometry cl_util)

@@ -44,6 +44,26 @@ struct TraceView {
   const double* refU = nullptr;
   const double* pos[3] = {nullptr, nullptr, nullptr};  // measured positions
   SampleState sample(std::size_t k) const;
+  // The same as sample(k), written into `s`: what EstimatorBase::runBatch uses,
+  // inline. Each vector is built in registers and stored whole, so that the model
+  // reading it back right away gets it by store forwarding (element-wise stores
+  // followed by a vector load stall for many cycles).
+  void fill(std::size_t k, SampleState& s) const {
+    auto at = [&](const double* const* arr, int a) { return a < naxes ? arr[a][k] : 0.0; };
+    auto back = [&](int a) { return a < naxes && k > 0 ? (pos[a][k] - pos[a][k - 1]) / T : 0.0; };
+    s.k = static_cast<int>(k);
+    s.t = t[k];
+    s.naxes = naxes;
+    const Vec3 r(at(ref, 0), at(ref, 1), at(ref, 2));
+    const Vec3 p(at(pos, 0), at(pos, 1), at(pos, 2));
+    s.ref = r;
+    s.pos = p;
+    s.err = r - p;
+    s.refVel = Vec3(at(refVel, 0), at(refVel, 1), at(refVel, 2));
+    s.refAcc = Vec3(at(refAcc, 0), at(refAcc, 1), at(refAcc, 2));
+    s.vel = Vec3(back(0), back(1), back(2));
+    s.refU = refU[k];
+  }
 };
 
 class ContourEstimator {
@@ -59,13 +79,19 @@ class ContourEstimator {
 };
 
 // Implements runBatch() by calling Derived::estimate() without virtual dispatch.
+// Each model's .cpp instantiates it explicitly (and its header declares that with
+// `extern template`), so that estimate() is inlined into the batch loop.
 template <class Derived>
 class EstimatorBase : public ContourEstimator {
  public:
   ContourEstimate update(const SampleState& s) final { return self().estimate(s); }
   void runBatch(const TraceView& trace, std::vector<double>& eps) final {
     eps.resize(trace.n);
-    for (std::size_t k = 0; k < trace.n; ++k) eps[k] = self().estimate(trace.sample(k)).eps;
+    SampleState s;
+    for (std::size_t k = 0; k < trace.n; ++k) {
+      trace.fill(k, s);
+      eps[k] = self().estimate(s).eps;
+    }
   }
 
  private:

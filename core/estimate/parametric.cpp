@@ -1,0 +1,136 @@
+#include "estimate/parametric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "estimate/estimate_math.h"
+
+namespace cl {
+
+const ModelDesc& parametricEstimatorDesc() {
+  static const ModelDesc d = [] {
+    ModelDesc m;
+    m.family = "estimator";
+    m.type = "parametric";
+    m.label = "Contour-error vector (parametric, seed 002)";
+    m.doc = "Foot point of the tool on the parametric path, (Q - P) . Q' = 0 by Newton-Raphson from "
+            "the previous solution with a bisection fallback (seed 002 eqs 1-4); 2-D and 3-D.";
+    m.params = {
+        ParamDesc::real("window_mm", "Search window", "mm", 5.0, 0, 1e4,
+                        "Half-width of the bracket around the previous solution, in arc length; the "
+                        "foot point never moves further than this in one sample.")
+            .exclusiveMin()
+            .log(),
+        ParamDesc::integer("newton_iterations", "Newton iterations", 8, 1, 100,
+                           "Newton-Raphson steps before falling back to bisection."),
+        ParamDesc::integer("bisection_iterations", "Bisection iterations", 60, 1, 200,
+                           "Bisection steps of the fallback."),
+        ParamDesc::real("tolerance_mm", "Tolerance", "mm", 1e-10, 0, 1,
+                        "Convergence when a step moves the foot point less than this.")
+            .exclusiveMin()
+            .log(),
+    };
+    return m;
+  }();
+  return d;
+}
+
+std::unique_ptr<ContourEstimator> ParametricEstimator::make(const ParamValues& v) {
+  Settings st;
+  st.window = v.get("window_mm", st.window);
+  st.newtonIterations = static_cast<int>(v.get("newton_iterations", st.newtonIterations));
+  st.bisectionIterations = static_cast<int>(v.get("bisection_iterations", st.bisectionIterations));
+  st.tolerance = v.get("tolerance_mm", st.tolerance);
+  return std::make_unique<ParametricEstimator>(st);
+}
+
+void ParametricEstimator::reset(const EstimatorContext& ctx) {
+  if (!ctx.curve) throw std::invalid_argument("parametric estimator: no path");
+  curve_ = ctx.curve;
+  u0_ = curve_->u0();
+  u1_ = curve_->u1();
+  u_ = u0_;
+  first_ = true;
+  newtonSteps_ = 0;
+  bisected_ = false;
+}
+
+double ParametricEstimator::f(double u, const Vec3& p) const {
+  Vec3 q, d1, d2;
+  curve_->eval(u, q, d1, d2);
+  return (q - p).dot(d1);  // seed 002 eq 4
+}
+
+double ParametricEstimator::bisect(const Vec3& p, double a, double b, double fa, double speed) {
+  bisected_ = true;
+  // f(a) < 0 < f(b): the distance falls at a and rises at b; a minimum lies between.
+  for (int i = 0; i < st_.bisectionIterations && (b - a) * speed > st_.tolerance; ++i) {
+    const double m = 0.5 * (a + b);
+    if (m <= a || m >= b) break;  // the bracket is down to adjacent doubles
+    const double fm = f(m, p);
+    if ((fm < 0) == (fa < 0)) {
+      a = m;
+      fa = fm;
+    } else {
+      b = m;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+double ParametricEstimator::solve(const Vec3& p) {
+  newtonSteps_ = 0;
+  bisected_ = false;
+  Vec3 q, d1, d2;
+  curve_->eval(u_, q, d1, d2);
+  const double speed = std::max(d1.norm(), est::kStationary);
+  const double du = st_.window / speed;
+  const double a = std::max(u0_, u_ - du), b = std::min(u1_, u_ + du);
+  const double fPrev = (q - p).dot(d1);
+
+  // Newton-Raphson from the previous solution (seed 002).
+  double u = u_;
+  for (int i = 0; i < st_.newtonIterations; ++i) {
+    if (i > 0) curve_->eval(u, q, d1, d2);
+    const Vec3 r = q - p;
+    const double fu = r.dot(d1);
+    const double fp = d1.squaredNorm() + r.dot(d2);
+    if (!(fp > 0)) break;  // not a minimum of the distance here
+    const double un = std::clamp(u - fu / fp, a, b);
+    ++newtonSteps_;
+    const double moved = std::fabs(un - u) * d1.norm();
+    if (moved <= st_.tolerance) return un;
+    if ((un == a || un == b) && un == u) break;  // pinned at the bracket edge
+    u = un;
+  }
+
+  // Bisection on the downhill half of the bracket.
+  if (fPrev > 0) {
+    const double fa = f(a, p);
+    return fa < 0 ? bisect(p, a, u_, fa, speed) : a;
+  }
+  if (fPrev < 0) {
+    const double fb = f(b, p);
+    return fb > 0 ? bisect(p, u_, b, fPrev, speed) : b;
+  }
+  return u_;
+}
+
+ContourEstimate ParametricEstimator::estimate(const SampleState& s) {
+  if (first_) {
+    u_ = curve_->nearest(s.pos).u;  // no previous solution yet: the exact global foot
+    first_ = false;
+  } else {
+    u_ = solve(s.pos);
+  }
+  Vec3 q, d1, d2;
+  curve_->eval(u_, q, d1, d2);
+  const double n1 = d1.norm();
+  const Vec3 t = n1 > est::kStationary ? Vec3(d1 / n1) : curve_->tangent(u_);
+  return est::alongVector(q - s.pos, t);
+}
+
+template class EstimatorBase<ParametricEstimator>;
+
+}  // namespace cl
