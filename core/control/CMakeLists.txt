@@ -1,2 +1,8 @@
-# core/control has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_control SOURCES a.cpp b.cpp DEPS cl_util)
+# Controllers. Per-axis: P / PD / PID (pid.cpp) and their table. Contour controllers
+# (CCC, VG-CCC, CEC, neuro) join this library: add their sources to the list and
+# cl_estimate to DEPS.
+contourlab_area(cl_control
+  SOURCES
+    pid.cpp
+    axis_controller_table.cpp
+  DEPS cl_util)

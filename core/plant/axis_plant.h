@@ -34,6 +34,11 @@ class AxisPlant {
   // The input that holds the axis at constant velocity v in steady state, ignoring
   // friction (for feed-forward and analytic checks): type-1 gives v / K.
   virtual double steadyInputForVelocity(double v) const = 0;
+  // Added by the plant helper: the input that, on top of steadyInputForVelocity(v),
+  // gives the axis the acceleration a (rigid-body / velocity-loop part, ignoring
+  // friction and the current lag): type-1 gives tau * a / K. The simulation uses it
+  // as AxisControllerContext::ffAccGain = inputForAcceleration(1).
+  virtual double inputForAcceleration(double a) const { (void)a; return 0.0; }
 };
 
 // Everything a plant factory may need besides its own parameters.
