@@ -98,21 +98,27 @@ EndMillGeometry::EndMillGeometry(const CuttingConditions& c, int discs)
 }
 
 ArcIntegrals EndMillGeometry::engagedSums(double thetaRad) const {
-  double ct = std::cos(thetaRad), st = std::sin(thetaRad);
-  double s2 = 0.0, sc = 0.0;
+  const double ct = std::cos(thetaRad), st = std::sin(thetaRad);
+  const double cc = cosCentre_, sc = sinCentre_, ch = cosHalf_;
   const std::size_t n = sinOff_.size();
   const double* so = sinOff_.data();
   const double* co = cosOff_.data();
-  for (std::size_t e = 0; e < n; ++e) {
-    // beta = off - theta
+  // One element: beta = off - theta by the angle-difference identities, and a
+  // branch-free engagement mask.
+  auto element = [&](std::size_t e, double& s2, double& scs) {
     double sb = so[e] * ct - co[e] * st;
     double cb = co[e] * ct + so[e] * st;
-    // Branch-free engagement mask keeps the loop vectorisable.
-    double m = (cb * cosCentre_ + sb * sinCentre_ >= cosHalf_) ? 1.0 : 0.0;
+    double m = (cb * cc + sb * sc >= ch) ? 1.0 : 0.0;
     s2 += m * sb * sb;
-    sc += m * sb * cb;
-  }
-  return ArcIntegrals{s2, sc};
+    scs += m * sb * cb;
+  };
+  // Four independent partial sums: the additions do not wait on each other.
+  double a2[4] = {0, 0, 0, 0}, ac[4] = {0, 0, 0, 0};
+  std::size_t e = 0;
+  for (; e + 4 <= n; e += 4)
+    for (std::size_t j = 0; j < 4; ++j) element(e + j, a2[j], ac[j]);
+  for (; e < n; ++e) element(e, a2[0], ac[0]);
+  return ArcIntegrals{(a2[0] + a2[1]) + (a2[2] + a2[3]), (ac[0] + ac[1]) + (ac[2] + ac[3])};
 }
 
 Forces EndMillGeometry::forces(double thetaRad, const Coefficients& k, double feedPerToothMm) const {

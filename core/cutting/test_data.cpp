@@ -92,7 +92,8 @@ TestSet parseTestsCsv(std::string_view text, const std::string& fileName) {
   int headerLine = 0;
   std::unordered_map<std::string, int> seenIds;
 
-  std::size_t pos = 0;
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the header.
+  std::size_t pos = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   int lineNo = 0;
   while (pos <= text.size()) {
     std::size_t nl = text.find('\n', pos);

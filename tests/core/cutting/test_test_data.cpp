@@ -46,6 +46,12 @@ TEST(TestCsv, ColumnsInAnyOrderCommentsBlankLinesCrlfAndMilling) {
   EXPECT_EQ(t.cond.mode, MillingMode::Up);
 }
 
+TEST(TestCsv, ByteOrderMarkIsSkipped) {
+  TestSet s = parseTestsCsv("\xEF\xBB\xBF" + kHeader + "1,16,2,2,20,600,85,294.2,409.4\n", "t.csv");
+  ASSERT_EQ(s.tests.size(), 1u);
+  EXPECT_EQ(s.tests[0].id, "1");
+}
+
 TEST(TestCsv, HeaderErrorsNameTheColumn) {
   EXPECT_EQ(err("test,diameter_mm,flutes,radial_depth_mm,axial_depth_mm,spindle_rpm,feed_mm_min,fx_n\n1,16,2,2,20,600,85,1\n"),
             "error: t.csv:1:1: missing column 'fy_n' in the header");
