@@ -1,8 +1,136 @@
-// Placeholder until the 'gcode' command lands (see the issue that owns it).
+// contourlab-cli gcode FILE --segments | --summary
+// Reads a G-code program (or a .dxf drawing / .csv point list) and prints its
+// moves in mm as JSON (SPEC section 9) or a summary with the cycle time.
+// Warnings go to stderr; nothing reaches stdout unless the whole file was read.
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <sstream>
+
 #include "commands.h"
+#include "gcode/chain.h"
+#include "gcode/csv_reader.h"
+#include "gcode/dxf_reader.h"
+#include "gcode/gcode.h"
+#include "gcode/path_build.h"
+#include "gcode/segments_json.h"
+#include "gcode/summary.h"
+#include "util/error.h"
 
 namespace cl::cli {
 
-int cmdGcode(const Args&) { return fail("the 'gcode' command is not part of this build yet"); }
+namespace {
+
+const char* kUsage =
+    "usage: contourlab-cli gcode FILE (--segments | --summary) [options]\n"
+    "  FILE                 a G-code program (.ngc, .nc, ...), a .dxf drawing or a .csv point list\n"
+    "  --segments           JSON array of the moves in mm\n"
+    "  --summary            moves, lengths, bounding box and cycle time (constant feed)\n"
+    "  --inch               start in G20 (inch) instead of G21\n"
+    "  --no-block-delete    run lines that start with '/'\n"
+    "  --rapid-mm-s V       rapid speed for the cycle time (default 100 mm/s)\n"
+    "  --feed-mm-s V        feed for moves without one (DXF, CSV) in the cycle time\n"
+    "  --max-loop-iterations N  runaway-loop limit (default 1000000)\n"
+    "  --layer NAME         DXF: only this layer\n"
+    "  --tolerance-mm V     DXF: join entity ends closer than this (default 0.001)\n"
+    "  --spline             CSV: interpolating cubic B-spline instead of a polyline\n";
+
+std::string extension(const std::string& file) {
+  auto dot = file.find_last_of('.');
+  auto slash = file.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  std::string e = file.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+double numberOption(const ParsedArgs& a, const std::string& name, double fallback, double min) {
+  if (!a.has(name)) return fallback;
+  std::string s = a.value(name);
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !(v > min)) throw InputError({}, "option " + name + " needs a number above " + gcode::jsonNumber(min));
+  return v;
+}
+
+}  // namespace
+
+int cmdGcode(const Args& args) {
+  ParsedArgs a = parseArgs(args, {{"--segments", false}, {"--summary", false}, {"--inch", false},
+                                  {"--no-block-delete", false}, {"--rapid-mm-s", true}, {"--feed-mm-s", true},
+                                  {"--max-loop-iterations", true}, {"--layer", true},
+                                  {"--tolerance-mm", true}, {"--spline", false}, {"--help", false}});
+  if (a.has("--help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (a.positional.size() != 1 || a.has("--segments") == a.has("--summary")) {
+    return fail("gcode needs one FILE and exactly one of --segments or --summary (see contourlab-cli gcode --help)");
+  }
+  const std::string& file = a.positional[0];
+  double rapid = numberOption(a, "--rapid-mm-s", 100.0, 0.0);
+  double tol = numberOption(a, "--tolerance-mm", 0.001, 0.0);
+  double defaultFeed = numberOption(a, "--feed-mm-s", 0.0, 0.0);
+  std::string ext = extension(file);
+
+  gcode::Program prog;
+  double gapTol = 1e-6;
+  bool fromDrawing = false;
+  if (ext == "dxf") {
+    gcode::DxfOptions o;
+    o.layer = a.value("--layer");
+    gcode::DxfDrawing d = gcode::readDxf(file, o);
+    if (d.pieces.empty())
+      throw InputError(SourceLoc{file, 0, 0}, o.layer.empty() ? "the drawing has no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE entities"
+                                                              : "no usable entities on layer '" + o.layer + "'");
+    prog = gcode::chainPieces(d.program, d.pieces, tol);
+    gapTol = std::max(tol, 1e-6);
+    fromDrawing = true;
+  } else if (ext == "csv") {
+    gcode::CsvOptions o;
+    o.spline = a.has("--spline");
+    prog = gcode::readCsvPath(file, o);
+    fromDrawing = true;
+  } else {
+    gcode::GcodeOptions o;
+    o.inch = a.has("--inch");
+    o.blockDelete = !a.has("--no-block-delete");
+    o.maxLoopIterations = static_cast<long long>(numberOption(a, "--max-loop-iterations", 1e6, 0.0));
+    prog = gcode::readGcodeFile(file, o);
+  }
+
+  // Everything is computed before anything is printed: no partial output.
+  std::ostringstream out;
+  if (a.has("--segments")) {
+    gcode::writeSegments(out, prog);
+  } else {
+    gcode::Summary s = gcode::summarize(prog, rapid, defaultFeed);
+    gcode::SummaryExtras x;
+    x.file = file;
+    x.rapidMmS = rapid;
+    bool anyFeed = std::any_of(prog.moves.begin(), prog.moves.end(),
+                               [](const gcode::Move& m) { return m.kind != gcode::MoveKind::Rapid; });
+    if (anyFeed) {
+      gcode::BuildOptions bo;
+      bo.rapidMmS = rapid;
+      bo.gapTol = gapTol;
+      bo.programFeed = !fromDrawing;
+      bo.fileForErrors = file;
+      auto path = gcode::buildPath(prog, bo);
+      const auto* info = path->segments();
+      x.pathPieces = info ? static_cast<long long>(info->size()) : 1;
+      x.pathLength = path->length();
+    }
+    gcode::writeSummary(out, prog, s, x);
+  }
+  for (const auto& w : prog.warnings) std::cerr << w.formatted() << "\n";
+  std::cout << out.str();
+  return 0;
+}
 
 }  // namespace cl::cli

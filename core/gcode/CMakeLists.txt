@@ -1,2 +1,29 @@
-# core/gcode has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_gcode SOURCES a.cpp b.cpp DEPS cl_util)
+# Toolpath import: the RS-274/NGC interpreter (LinuxCNC dialect), DXF (dxflib)
+# and CSV readers, and the scenario path types "gcode", "dxf" and "csv".
+set(cl_gcode_deps cl_util)
+if(TARGET cl_geometry)
+  list(APPEND cl_gcode_deps cl_geometry)
+endif()
+contourlab_area(cl_gcode
+  SOURCES
+    block.cpp
+    chain.cpp
+    codes.cpp
+    csv_reader.cpp
+    cycles.cpp
+    dxf_check.cpp
+    dxf_reader.cpp
+    execute.cpp
+    expr.cpp
+    interp.cpp
+    interp_params.cpp
+    motion.cpp
+    path_build.cpp
+    path_import.cpp
+    program.cpp
+    segments_json.cpp
+    source.cpp
+    spline_math.cpp
+    summary.cpp
+  DEPS ${cl_gcode_deps}
+  PRIVATE_DEPS PkgConfig::DXFLIB)

@@ -1,0 +1,86 @@
+#include "gcode/dxf_check.h"
+
+#include <charconv>
+#include <cstring>
+#include <string_view>
+
+#include "util/error.h"
+
+namespace cl::gcode {
+
+namespace {
+
+std::string_view trim(std::string_view s, std::size_t& lead) {
+  lead = 0;
+  while (lead < s.size() && (s[lead] == ' ' || s[lead] == '\t')) ++lead;
+  std::size_t e = s.size();
+  while (e > lead && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  return s.substr(lead, e - lead);
+}
+
+bool isInt(std::string_view s) {
+  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+  long long v = 0;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+bool isReal(std::string_view s) {
+  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+  double v = 0;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// Group code ranges of the DXF reference for real and integer values.
+bool realCode(long c) {
+  return (c >= 10 && c <= 59) || (c >= 110 && c <= 149) || (c >= 210 && c <= 239) || (c >= 460 && c <= 469) ||
+         (c >= 1010 && c <= 1059);
+}
+bool intCode(long c) {
+  return (c >= 60 && c <= 99) || (c >= 170 && c <= 179) || (c >= 270 && c <= 289) || (c >= 370 && c <= 389) ||
+         (c >= 400 && c <= 409) || (c >= 1060 && c <= 1071);
+}
+
+}  // namespace
+
+void checkDxfText(const std::string& path, const std::string& text) {
+  auto fail = [&](int line, int col, const std::string& msg) { throw InputError(SourceLoc{path, line, col}, msg); };
+  if (text.empty()) fail(0, 0, "empty file: not a DXF drawing");
+  if (text.rfind("AutoCAD Binary DXF", 0) == 0)
+    fail(1, 1, "binary DXF is not supported: save the drawing as ASCII DXF");
+  std::size_t pos = 0;
+  int line = 0;
+  auto next = [&](std::string_view& out) {
+    if (pos >= text.size()) return false;
+    const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
+    std::size_t e = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) : text.size();
+    out = std::string_view(text).substr(pos, e - pos);
+    pos = e + 1;
+    ++line;
+    return true;
+  };
+  std::string_view codeLine, valueLine;
+  while (next(codeLine)) {
+    std::size_t lead = 0;
+    std::string_view code = trim(codeLine, lead);
+    if (code.empty() && pos >= text.size()) break;  // a final empty line
+    if (!isInt(code))
+      fail(line, static_cast<int>(lead) + 1,
+           "not a DXF file or damaged: group code '" + std::string(code.substr(0, 40)) + "' is not an integer");
+    long c = std::strtol(std::string(code).c_str(), nullptr, 10);
+    int codeLineNo = line;
+    if (!next(valueLine)) fail(codeLineNo, 1, "truncated DXF: group code " + std::string(code) + " has no value");
+    std::string_view value = trim(valueLine, lead);
+    if (realCode(c) && !isReal(value))
+      fail(line, static_cast<int>(lead) + 1,
+           "bad number '" + std::string(value.substr(0, 40)) + "' for DXF group code " + std::to_string(c));
+    if (intCode(c) && !isInt(value))
+      fail(line, static_cast<int>(lead) + 1,
+           "bad integer '" + std::string(value.substr(0, 40)) + "' for DXF group code " + std::to_string(c));
+    if (c == 0 && value == "EOF") return;
+  }
+  fail(line, 1, "truncated DXF: the file ends without '0 / EOF'");
+}
+
+}  // namespace cl::gcode

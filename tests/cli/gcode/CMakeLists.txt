@@ -1,0 +1,61 @@
+# Golden files of `contourlab-cli gcode` (the G-code, DXF and CSV readers).
+# Every expected output was checked by hand against the comments of its
+# program; regenerate with CONTOURLAB_UPDATE_GOLDEN=1 ctest -R cli.gcode and
+# review the diff.
+foreach(p lines_arcs inch incremental_arcs full_circles helices expressions subroutines
+          drilling splines offsets polar)
+  contourlab_cli_golden(NAME gcode.${p}
+    ARGS gcode programs/${p}.ngc --segments
+    STDOUT expected/${p}.json STDERR expected/empty.txt)
+endforeach()
+
+contourlab_cli_golden(NAME gcode.warnings
+  ARGS gcode programs/warnings.ngc --segments
+  STDOUT expected/warnings.json STDERR expected/warnings.stderr)
+contourlab_cli_golden(NAME gcode.summary
+  ARGS gcode programs/lines_arcs.ngc --summary --rapid-mm-s 50
+  STDOUT expected/lines_arcs.summary.json STDERR expected/empty.txt)
+contourlab_cli_golden(NAME gcode.summary_drilling
+  ARGS gcode programs/drilling.ngc --summary
+  STDOUT expected/drilling.summary.json STDERR expected/empty.txt)
+contourlab_cli_golden(NAME gcode.inch_start
+  ARGS gcode programs/no_units.ngc --segments --inch
+  STDOUT expected/no_units_inch.json STDERR expected/empty.txt)
+
+# DXF and CSV through the same command.
+contourlab_cli_golden(NAME gcode.dxf_square
+  ARGS gcode ../../data/dxf/square.dxf --segments --layer CUT
+  STDOUT expected/square.dxf.json STDERR expected/square.dxf.stderr)
+contourlab_cli_golden(NAME gcode.dxf_bulge_summary
+  ARGS gcode ../../data/dxf/bulge.dxf --summary --feed-mm-s 10
+  STDOUT expected/bulge.dxf.summary.json STDERR expected/empty.txt)
+contourlab_cli_golden(NAME gcode.dxf_bulge_summary_no_feed
+  ARGS gcode ../../data/dxf/bulge.dxf --summary
+  STDOUT expected/bulge.dxf.summary_no_feed.json STDERR expected/empty.txt)
+contourlab_cli_golden(NAME gcode.csv_zigzag
+  ARGS gcode ../../data/csv/zigzag.csv --segments
+  STDOUT expected/zigzag.csv.json STDERR expected/empty.txt)
+
+# Errors: exit code 2, nothing on stdout, one located line on stderr.
+foreach(e unterminated_comment unknown_g unknown_m same_group arc_no_centre arc_no_end arc_radius
+          bad_expression division_by_zero undefined_parameter unknown_label call_depth structure
+          refused_g76)
+  contourlab_cli_golden(NAME gcode.error_${e}
+    ARGS gcode programs/errors/${e}.ngc --segments EXIT 2
+    STDOUT expected/empty.txt STDERR expected/errors/${e}.txt)
+endforeach()
+contourlab_cli_golden(NAME gcode.error_runaway_loop
+  ARGS gcode programs/errors/runaway_loop.ngc --segments --max-loop-iterations 100 EXIT 2
+  STDOUT expected/empty.txt STDERR expected/errors/runaway_loop.txt)
+contourlab_cli_golden(NAME gcode.error_missing_file
+  ARGS gcode programs/none.ngc --summary EXIT 2
+  STDOUT expected/empty.txt STDERR expected/errors/missing_file.txt)
+contourlab_cli_golden(NAME gcode.error_dxf_truncated
+  ARGS gcode ../../data/dxf/truncated.dxf --segments EXIT 2
+  STDOUT expected/empty.txt STDERR expected/errors/dxf_truncated.txt)
+contourlab_cli_golden(NAME gcode.error_dxf_not_dxf
+  ARGS gcode ../../data/dxf/not_a_dxf.dxf --segments EXIT 2
+  STDOUT expected/empty.txt STDERR expected/errors/dxf_not_dxf.txt)
+contourlab_cli_golden(NAME gcode.error_usage
+  ARGS gcode programs/lines_arcs.ngc EXIT 2
+  STDOUT expected/empty.txt STDERR expected/errors/usage.txt)
