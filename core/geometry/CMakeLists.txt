@@ -1,2 +1,8 @@
-# core/geometry has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_geometry SOURCES a.cpp b.cpp DEPS cl_util)
+contourlab_area(cl_geometry
+  SOURCES
+    curve.cpp numeric.cpp box_tree.cpp
+    line.cpp arc.cpp parabola.cpp involute.cpp
+    bezier_piece.cpp spline_curve.cpp spline.cpp
+    polyline.cpp composite.cpp
+    path_json.cpp path_descs.cpp
+  DEPS cl_util Eigen3::Eigen)

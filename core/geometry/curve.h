@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // Vec3::cross and friends are defined here
 
 #include <memory>
 #include <stdexcept>
@@ -82,6 +83,24 @@ class Curve {
   // search around the hint whose result is proven global (or replaced by the
   // global search when it cannot be proven). Default: nearest(q).
   virtual Nearest nearestFrom(const Vec3& q, double uHint) const { (void)uHint; return nearest(q); }
+
+  // nearest(q) when the nearest point is closer than `radius`; otherwise any answer
+  // whose distance is >= radius (distance = +inf when nothing was searched). Lets a
+  // composite skip the inside of a piece that cannot beat its current best.
+  // Default: nearest(q).
+  virtual Nearest nearestWithin(const Vec3& q, double radius) const {
+    (void)radius;
+    return nearest(q);
+  }
+
+  // An axis-aligned box that surely contains the whole curve (a proven bound, not
+  // a sampled one). Returns false when the curve cannot give one; composites then
+  // search such a piece for every query.
+  virtual bool bounds(Vec3& lo, Vec3& hi) const {
+    (void)lo;
+    (void)hi;
+    return false;
+  }
 
   // Parameters where the tangent may jump (polyline corners, composite joints),
   // sorted, without the ends.
