@@ -1,8 +1,13 @@
-# Controllers. Per-axis: P / PD / PID (pid.cpp) and their table. Contour controllers
-# (CCC, VG-CCC, CEC, neuro) join this library: add their sources to the list and
-# cl_estimate to DEPS.
+# Controllers. Per-axis: P / PD / PID (pid.cpp) and their table. Contour
+# controllers on top of them (contour_registry.cpp): CCC, VG-CCC and CEC (issue 3);
+# the neuro-contouring controller joins this list.
 contourlab_area(cl_control
   SOURCES
     pid.cpp
     axis_controller_table.cpp
-  DEPS cl_util)
+    contour_registry.cpp
+    contour_common.cpp
+    ccc.cpp
+    vgccc.cpp
+    cec.cpp
+  DEPS cl_estimate cl_util)

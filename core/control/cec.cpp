@@ -1,0 +1,55 @@
+#include "control/cec.h"
+
+#include <cmath>
+
+namespace cl {
+
+const ModelDesc& cecDesc() {
+  static const ModelDesc d = [] {
+    ModelDesc m;
+    m.family = "contour_controller";
+    m.type = "cec";
+    m.label = "Contour error controller (CEC, seed 002)";
+    m.doc = "PID on the contour error and a distributor along the contour-error vector, 2 or 3 axes "
+            "(seed 002 Fig. 2). Use with the parametric estimator.";
+    m.params = {
+        ParamDesc::real("kp", "Proportional gain K_cp", "", 7.0, 0, 1e4, "seed 002 section 3: 7.").log().tune(),
+        ParamDesc::real("ki", "Integral gain K_ci", "1/s", 50.0, 0, 1e6, "seed 002 section 3: 50.").log().tune(),
+        ParamDesc::real("kd", "Derivative gain K_cd", "s", 0.5, 0, 1e3, "seed 002 section 3: 0.5.").log().tune(),
+        ParamDesc::boolean("signed", "Signed error",
+                           true,
+                           "true: PID on the signed contour error (lets the integral unwind when the tool "
+                           "crosses the path); false: on its magnitude, as printed in seed 002."),
+        contour::injectParam("output", "Default output: in seed 002 Fig. 2 the distributor drives the axes "
+                                       "beside the position controllers."),
+    };
+    return m;
+  }();
+  return d;
+}
+
+std::unique_ptr<ContourController> makeCec(const ParamValues& v) {
+  return std::make_unique<ContourErrorController>(v);
+}
+
+ContourErrorController::ContourErrorController(const ParamValues& v)
+    : InjectingController(contour::injectFrom(v)), values_(v), signed_(v.get("signed", 1.0) != 0.0) {}
+
+void ContourErrorController::reset(const ContourControllerContext& ctx, bool) {
+  pid_ = ContourPid(values_.get("kp", 7.0), values_.get("ki", 50.0), values_.get("kd", 0.5), ctx.T);
+}
+
+Vec3 ContourErrorController::correction(const SampleState&, const ContourEstimate& e) {
+  // The distributor's unit vector d with eps d = vec (tool -> path).
+  Vec3 d = e.dir;
+  const double vn = e.vec.norm();
+  if (vn > 0 && e.eps != 0) d = e.vec / e.eps;
+  const double dn = d.norm();
+  if (dn > 0) d /= dn;
+  if (signed_) return pid_.update(e.eps) * d;
+  // seed 002 as printed: PID on |vec|, output along vec / |vec|.
+  const double out = pid_.update(std::fabs(e.eps));
+  return e.eps < 0 ? Vec3(-out * d) : Vec3(out * d);
+}
+
+}  // namespace cl

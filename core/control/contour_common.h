@@ -1,0 +1,84 @@
+// Pieces shared by the contour controllers (CCC, VG-CCC, CEC): the discrete PID
+// they run on the contour error, where their correction enters the axis loops,
+// and the parameter descriptions they have in common.
+#pragma once
+
+#include <vector>
+
+#include "control/contour_controller.h"
+#include "estimate/contour_estimator.h"
+#include "util/param.h"
+
+namespace cl {
+
+// Discrete PID at the sampling period T, the same discretisation as the axis PID
+// (control/pid.h): backward-rectangle integral, backward-difference derivative
+// with no kick on the first sample:
+//   c_k = kp eps_k + ki T sum_{j<=k} eps_j + kd (eps_k - eps_{k-1}) / T.
+class ContourPid {
+ public:
+  ContourPid() = default;
+  ContourPid(double kp, double ki, double kd, double T) : kp_(kp), ki_(ki), kd_(kd), T_(T) {}
+  void reset() {
+    integral_ = 0.0;
+    prev_ = 0.0;
+    first_ = true;
+  }
+  double update(double eps) {
+    integral_ += ki_ * T_ * eps;
+    const double deriv = first_ ? 0.0 : kd_ * (eps - prev_) / T_;
+    first_ = false;
+    prev_ = eps;
+    return kp_ * eps + integral_ + deriv;
+  }
+  void setPeriod(double T) { T_ = T; }
+
+ private:
+  double kp_ = 1.0, ki_ = 0.0, kd_ = 0.0, T_ = 1e-3;
+  double integral_ = 0.0, prev_ = 0.0;
+  bool first_ = true;
+};
+
+// Where a contour controller's correction enters: added to the axis errors before
+// the axis controllers (Error: a position offset in mm, so the gains are
+// dimensionless and the axis controller shapes the correction too) or to the axis
+// controller outputs (Output: in the plant's input units).
+enum class Inject { Error, Output };
+
+// Base of the controllers that compute one correction vector per sample and send
+// it to the place `inject` names. errorCorrection() is called before
+// outputCorrection() every sample (sim/simulation.cpp), so the correction is
+// computed there once.
+class InjectingController : public ContourController {
+ public:
+  explicit InjectingController(Inject where) : inject_(where) {}
+  Vec3 errorCorrection(const SampleState& s, const ContourEstimate& e) final {
+    c_ = correction(s, e);
+    for (int a = s.naxes; a < 3; ++a) c_[a] = 0.0;
+    return inject_ == Inject::Error ? c_ : Vec3::Zero();
+  }
+  Vec3 outputCorrection(const SampleState&, const ContourEstimate&, const Vec3&) final {
+    return inject_ == Inject::Output ? c_ : Vec3::Zero();
+  }
+  Inject inject() const { return inject_; }
+
+ protected:
+  virtual Vec3 correction(const SampleState& s, const ContourEstimate& e) = 0;
+
+ private:
+  Inject inject_;
+  Vec3 c_ = Vec3::Zero();
+};
+
+namespace contour {
+
+// "inject" with the given default ("error" or "output").
+ParamDesc injectParam(const char* def, const char* why);
+Inject injectFrom(const ParamValues& v);
+// gain (G), kp, ki, kd of the cross-coupled controllers: c = G (kp + ki/s + kd s) eps.
+std::vector<ParamDesc> cccGainParams(const char* gainDoc);
+ContourPid pidFrom(const ParamValues& v, double T);
+
+}  // namespace contour
+
+}  // namespace cl
