@@ -141,6 +141,16 @@ Coefficients CuttingDisturbance::coefficientsAt(double feedPerToothMm) const {
   return model_->predict(in);
 }
 
+Eigen::Vector2d CuttingDisturbance::meanForce(const Eigen::Vector2d& feedDir, double feedRateMmS) const {
+  double len = feedDir.norm();
+  if (!(feedRateMmS > 0.0) || !(len > 1e-12)) return Eigen::Vector2d::Zero();
+  CuttingConditions c = cond_;
+  c.feedMmMin = 60.0 * feedRateMmS;
+  cutting::Forces fr = cutting::averageForces(c, coefficientsAt(c.feedPerToothMm()));
+  Eigen::Vector2d t = feedDir / len;
+  return fr.fx * t + fr.fy * Eigen::Vector2d(-t.y(), t.x());
+}
+
 Eigen::Vector2d CuttingDisturbance::force(double tS, const Eigen::Vector2d& feedDir, double feedRateMmS) {
   double len = feedDir.norm();
   if (!(feedRateMmS > 0.0) || !(len > 1e-12)) return Eigen::Vector2d::Zero();

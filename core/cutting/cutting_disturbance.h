@@ -43,6 +43,10 @@ class CuttingDisturbance {
   // direction gives no chip and no force. No allocation.
   Eigen::Vector2d force(double tS, const Eigen::Vector2d& feedDir, double feedRateMmS);
 
+  // The mean of force() over a revolution (closed form, seed 003 eq 7 averaged):
+  // the steady part of the disturbance, e.g. for the steady error of seed 001 eq 6.
+  Eigen::Vector2d meanForce(const Eigen::Vector2d& feedDir, double feedRateMmS) const;
+
   // Coefficients used at feed per tooth f (fixed, or the model's prediction).
   cutting::Coefficients coefficientsAt(double feedPerToothMm) const;
   const cutting::CuttingConditions& conditions() const { return cond_; }

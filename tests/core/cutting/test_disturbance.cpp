@@ -78,6 +78,13 @@ TEST(CuttingDisturbance, MeanOverARevolutionIsTheAverageForceOfTest1) {
   const CuttingTest& t1 = lee1998Test(1);
   EXPECT_NEAR(mx, t1.fxN, 0.005 * t1.fyN);
   EXPECT_NEAR(my, t1.fyN, 0.005 * t1.fyN);
+  // The closed form of the same mean, rotated like force().
+  Eigen::Vector2d m = dist.meanForce({1, 0}, 85.0 / 60.0);
+  EXPECT_NEAR(m.x(), mx, 0.002 * t1.fyN);
+  EXPECT_NEAR(m.y(), my, 0.002 * t1.fyN);
+  Eigen::Vector2d r = dist.meanForce({0, -3}, 85.0 / 60.0);  // feed along -Y
+  EXPECT_NEAR(r.x(), m.y(), 1e-9);
+  EXPECT_NEAR(r.y(), -m.x(), 1e-9);
 }
 
 TEST(CuttingDisturbance, NoFeedNoForceAndForceScalesWithFeed) {
