@@ -16,7 +16,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control io sim)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control sim io)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()

@@ -9,5 +9,6 @@ int cmdRun(const Args& args);      // run SCENARIO.json --out DIR
 int cmdStudy(const Args& args);    // study STUDY.json --out DIR
 int cmdGcode(const Args& args);    // gcode FILE --segments | --summary
 int cmdCutting(const Args& args);  // cutting identify|fit|forces ...
+int cmdDocs(const Args& args);     // docs scenario (prints docs/scenario.md)
 
 }  // namespace cl::cli

@@ -16,6 +16,7 @@ void usage(std::ostream& os) {
         "  study STUDY.json --out DIR    run a matrix of scenarios; writes metrics tables\n"
         "  gcode FILE --segments|--summary  read a G-code program\n"
         "  cutting identify|fit|forces   end-milling force model (seed 003)\n"
+        "  docs scenario                 print the scenario key reference (Markdown)\n"
         "  --help, --version\n"
         "Bad input exits with code 2 and one line 'error: FILE:LINE:COL: ...'.\n";
 }
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (cmd == "study") return cmdStudy(args);
     if (cmd == "gcode") return cmdGcode(args);
     if (cmd == "cutting") return cmdCutting(args);
+    if (cmd == "docs") return cmdDocs(args);
     return fail("unknown command '" + cmd + "' (try --help)");
   } catch (const cl::InputError& e) {
     return fail(e.formatted());

@@ -1,2 +1,3 @@
-# core/motion has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_motion SOURCES a.cpp b.cpp DEPS cl_util)
+contourlab_area(cl_motion
+  SOURCES feed_profile.cpp interpolator.cpp
+  DEPS cl_geometry cl_util)

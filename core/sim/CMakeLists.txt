@@ -1,2 +1,3 @@
-# core/sim has no sources yet. When it does, replace this with e.g.
-#   contourlab_area(cl_sim SOURCES a.cpp b.cpp DEPS cl_util)
+contourlab_area(cl_sim
+  SOURCES scenario.cpp simulation.cpp axis_runtime.cpp disturbance.cpp
+  DEPS cl_motion cl_plant cl_control cl_estimate cl_gcode cl_cutting cl_geometry cl_util)

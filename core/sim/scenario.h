@@ -32,8 +32,10 @@ struct Scenario {
   std::vector<std::string> compareEstimators;
   ParamValues disturbance;  // disturbanceDesc(): cutting force of seed 001 eqs 3-5
   Json cutting;             // disturbance.cutting (end-mill model, issue 5), null if none
-  Json paper;               // the paper's numbers, printed beside ours; null if none
-  Json extra;               // keys owned by later features (e.g. "neuro_weights"), passed through
+  // The paper's numbers, printed beside ours: {"source": "...", "note": "...",
+  // "values": {"contour_error.peak_mm": 0.0037, ...}} with keys that are dotted
+  // paths into metrics.json. Null if none.
+  Json paper;
 
   double T() const { return sim.get("sampling_time_s"); }
   int iterations() const { return static_cast<int>(sim.get("iterations")); }

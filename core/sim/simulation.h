@@ -73,8 +73,10 @@ struct SimOptions {
   bool recordTrace = true;  // false: metrics only (studies)
 };
 
-// The path the scenario describes (resolved against scenario.baseDir).
-std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s);
+// The path the scenario describes (file names resolved against scenario.baseDir).
+// With `located` (the "path" node of the scenario file) errors point into the
+// file; without, they name the keys only.
+std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located = nullptr);
 
 // Runs the scenario. Throws InputError for bad settings, UnstableError when the
 // run diverges, Cancelled when cancelled.

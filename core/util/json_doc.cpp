@@ -37,6 +37,15 @@ std::shared_ptr<JsonDoc> JsonDoc::parse(std::string text, std::string fileName) 
     std::string msg = p != std::string::npos ? what.substr(p) : std::string("malformed JSON");
     doc->buildLineStarts();
     throw InputError(doc->locOf(off), "malformed JSON: " + msg);
+  } catch (const Json::out_of_range& e) {
+    // "number overflow parsing '1e999'": no position from the parser, so find the token.
+    std::string what = e.what();
+    auto a = what.find('\''), b = what.rfind('\'');
+    std::string token = (a != std::string::npos && b > a) ? what.substr(a + 1, b - a - 1) : std::string();
+    doc->buildLineStarts();
+    std::size_t off = token.empty() ? std::string::npos : doc->text_.find(token);
+    SourceLoc loc = off == std::string::npos ? SourceLoc{doc->fileName_, 0, 0} : doc->locOf(off);
+    throw InputError(loc, "malformed JSON: number " + token + " is out of range for a double");
   }
   doc->indexPositions();
   return doc;

@@ -1,0 +1,172 @@
+// Scenario JSON -> Scenario, validated against the parameter descriptions.
+#include <algorithm>
+#include <set>
+
+#include "control/axis_controller.h"
+#include "control/contour_controller.h"
+#include "cutting/cutting_disturbance.h"
+#include "estimate/contour_estimator.h"
+#include "io/scenario_io.h"
+#include "plant/axis_plant.h"
+#include "plant/imperfections.h"
+#include "sim/simulation.h"
+
+namespace cl::io {
+
+namespace {
+
+ModelConfig readModel(const JsonNode& node, const std::vector<const ModelDesc*>& table,
+                      const std::string& what) {
+  node.requireObject();
+  JsonNode typeNode = node.at("type");
+  std::string type = typeNode.string();
+  const ModelDesc* desc = findModel(table, type);
+  if (!desc) typeNode.fail("unknown " + what + " type '" + type + "' (known: " + listTypes(table) + ")");
+  return ModelConfig{type, readParams(node, *desc)};
+}
+
+AxisSpec readAxis(const JsonNode& node, const std::string& name) {
+  node.allowOnly({"plant", "controller", "imperfections"});
+  AxisSpec a;
+  a.name = name;
+  a.plant = readModel(node.at("plant"), plantDescs(), "plant");
+  if (node.has("controller"))
+    a.controller = readModel(node.at("controller"), axisControllerDescs(), "axis controller");
+  else
+    a.controller = ModelConfig{"pid", defaultValues(*findModel(axisControllerDescs(), "pid"))};
+  if (node.has("imperfections"))
+    a.imperfections = readParams(node.at("imperfections"), imperfectionsDesc(), {});
+  else
+    a.imperfections = defaultValues(imperfectionsDesc());
+  return a;
+}
+
+}  // namespace
+
+LoadedScenario readScenario(const JsonDoc& doc) {
+  JsonNode root = doc.root();
+  root.requireObject();
+  std::vector<std::string_view> allowed = {"name", "description", "path", "feed", "axes", "contour",
+                                           "compare_estimators", "disturbance", "paper"};
+  for (const auto& p : simulationDesc().params) allowed.push_back(p.key);
+  root.allowOnly(allowed);
+
+  LoadedScenario out;
+  Scenario& s = out.scenario;
+  s.name = root.has("name") ? root.at("name").string() : std::string("unnamed");
+  if (root.has("description")) s.description = root.at("description").string();
+  s.sim = readParams(root, simulationDesc(), allowed);
+  s.baseDir = doc.baseDir();
+
+  // Feed.
+  JsonNode feed = root.at("feed");
+  s.feed = readParams(feed, feedDesc(), {});
+  if (!feed.has("rate_mm_s")) feed.fail("missing key 'rate_mm_s' in feed");
+
+  // Axes: x and y, optionally z.
+  JsonNode axes = root.at("axes");
+  axes.allowOnly({"x", "y", "z"});
+  for (const char* n : {"x", "y"})
+    if (!axes.has(n)) axes.fail(std::string("axes needs an entry for axis '") + n + "'");
+  for (const char* n : {"x", "y", "z"})
+    if (axes.has(n)) s.axes.push_back(readAxis(axes.at(n), n));
+
+  // Contour estimator and controller.
+  if (root.has("contour")) {
+    JsonNode c = root.at("contour");
+    c.allowOnly({"estimator", "estimator_params", "controller"});
+    if (c.has("estimator")) {
+      JsonNode e = c.at("estimator");
+      s.estimator = e.string();
+      if (s.estimator != "none") {
+        const ModelDesc* d = findModel(estimatorDescs(), s.estimator);
+        if (!d) e.fail("unknown estimator '" + s.estimator + "' (known: none, " + listTypes(estimatorDescs()) + ")");
+        s.estimatorParams = c.has("estimator_params") ? readParams(c.at("estimator_params"), *d, {})
+                                                      : defaultValues(*d);
+      } else if (c.has("estimator_params")) {
+        c.at("estimator_params").failKey("estimator_params given but the estimator is 'none'");
+      }
+    }
+    if (c.has("controller"))
+      s.contourController = readModel(c.at("controller"), contourControllerDescs(), "contour controller");
+    if (s.contourController.type != "none" && s.estimator == "none") {
+      auto probe = makeContourController(s.contourController);
+      if (probe->needsEstimate())
+        c.at("controller").at("type").fail("contour controller '" + s.contourController.type +
+                                           "' needs an estimator: set contour.estimator");
+    }
+  }
+
+  // Models to compare on the same run.
+  if (root.has("compare_estimators")) {
+    JsonNode list = root.at("compare_estimators");
+    if (!list.isArray()) list.fail("compare_estimators must be an array of estimator names");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      JsonNode item = list.at(i);
+      std::string n = item.string();
+      if (!findModel(estimatorDescs(), n))
+        item.fail("unknown estimator '" + n + "' (known: " + listTypes(estimatorDescs()) + ")");
+      if (!seen.insert(n).second) item.fail("estimator '" + n + "' is listed twice");
+      s.compareEstimators.push_back(n);
+    }
+  }
+
+  if (root.has("disturbance")) {
+    JsonNode d = root.at("disturbance");
+    std::vector<std::string_view> extra = {"cutting"};
+    s.disturbance = readParams(d, disturbanceDesc(), extra);
+    if (d.has("cutting")) {
+      CuttingDisturbance check(d.at("cutting"), s.baseDir);  // located errors now, not at run time
+      s.cutting = d.at("cutting").json();
+    }
+  } else {
+    s.disturbance = defaultValues(disturbanceDesc());
+  }
+
+  if (root.has("paper")) {
+    JsonNode p = root.at("paper");
+    p.allowOnly({"source", "note", "values"});
+    if (p.has("values")) {
+      JsonNode v = p.at("values");
+      v.requireObject();
+      for (const auto& k : v.keys()) v.at(k).number();
+    }
+    s.paper = p.json();
+  }
+
+  // Build the path now so that its errors point into this file.
+  JsonNode pathNode = root.at("path");
+  s.path = pathNode.json();
+  out.path = buildScenarioPath(s, &pathNode);
+  if (out.path->dim() == 3 && s.naxes() < 3)
+    pathNode.fail("the path is 3-D (z varies) but axes has no 'z' entry");
+
+  // 2-D-only models on 3-D paths.
+  if (out.path->dim() == 3) {
+    auto check = [&](const std::string& name, const JsonNode& where) {
+      if (name == "none") return;
+      auto est = makeEstimator(ModelConfig{name, defaultValues(*findModel(estimatorDescs(), name))});
+      if (!est->supports3D())
+        where.fail("estimator '" + name + "' is 2-D only and the path is 3-D (use tangent, vector_estimate, "
+                   "knot_point or parametric)");
+    };
+    if (root.has("contour") && root.at("contour").has("estimator"))
+      check(s.estimator, root.at("contour").at("estimator"));
+    for (std::size_t i = 0; i < s.compareEstimators.size(); ++i)
+      check(s.compareEstimators[i], root.at("compare_estimators").at(i));
+  }
+  return out;
+}
+
+LoadedScenario readScenarioFile(const std::string& fileName) {
+  auto doc = JsonDoc::load(fileName);
+  return readScenario(*doc);
+}
+
+LoadedScenario readScenarioText(const std::string& text, const std::string& fileName) {
+  auto doc = JsonDoc::parse(text, fileName);
+  return readScenario(*doc);
+}
+
+}  // namespace cl::io
