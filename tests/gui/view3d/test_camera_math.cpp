@@ -83,3 +83,27 @@ TEST(CameraMath, UpParallelToViewFallsBack) {
   EXPECT_NEAR(dot(p.up, p.up), 1.0, 1e-12);
   EXPECT_NEAR(dot(p.up, v3::viewDirection(p)), 0.0, 1e-12);
 }
+
+TEST(CameraMath, FitInViewportKeepsMarginsFree) {
+  // XY view of a 20 x 10 box in 1000 x 600 px with 100 px left, 200 px right, 60 px
+  // bottom, 40 px top free: 700 x 500 px remain. Width limits: 20 mm over 700 px.
+  const v3::Bounds b{0, 20, 0, 10, 0, 1};
+  const auto xy = v3::presetAxes(Preset::XY);
+  v3::ViewportMargins m;
+  m.left = 100;
+  m.right = 200;
+  m.bottom = 60;
+  m.top = 40;
+  const auto p = v3::fitPoseInViewport(xy.dir, xy.up, b, 1000, 600, m);
+  const double mmPerPx = 20.0 / 700;
+  EXPECT_NEAR(p.parallelScale, 300 * mmPerPx, 1e-12);
+  // The box centre (10, 5) sits in the middle of the free part: 50 px left of the
+  // viewport centre ((100 - 200) / 2) and 10 px above it ((60 - 40) / 2).
+  EXPECT_NEAR(p.focal[0], 10 + 50 * mmPerPx, 1e-12);
+  EXPECT_NEAR(p.focal[1], 5 - 10 * mmPerPx, 1e-12);
+  // Margins that would eat the viewport are scaled down to 60 % of it.
+  m.left = 900;
+  m.right = 900;
+  const auto q = v3::fitPoseInViewport(xy.dir, xy.up, b, 1000, 600, m);
+  EXPECT_NEAR(q.parallelScale, 10 * 600 / 400.0, 1e-12);
+}
