@@ -72,10 +72,12 @@ class ContextLink {
   std::vector<unsigned long> ids_;
 };
 
-void prepareWindow(vtkGenericOpenGLRenderWindow* win) {
+// samples: multisampling of VTK's framebuffer. Mesa's software rasteriser pays for it
+// in every pixel, so the interactive view goes without and exported pictures use 4.
+void prepareWindow(vtkGenericOpenGLRenderWindow* win, int samples) {
   win->SetOwnContext(false);
   win->SetFrameBlitModeToNoBlit();
-  win->SetMultiSamples(4);
+  win->SetMultiSamples(samples);
   win->SetReadyForRendering(false);
 }
 
@@ -143,7 +145,7 @@ struct PathView3D::Impl final : v3::GlHost {
   double frameMs = 0.0;
 
   explicit Impl(PathView3D* owner) : q(owner) {
-    prepareWindow(window);
+    prepareWindow(window, 0);
     interactor->SetRenderWindow(window);
     interactor->SetInteractorStyle(style);
     // Renders happen in paintGL only: a camera move asks Qt for a repaint.
@@ -349,7 +351,7 @@ struct PathView3D::Impl final : v3::GlHost {
       return false;
     }
     Offscreen* o = off.get();
-    prepareWindow(o->window);
+    prepareWindow(o->window, 4);
     o->link = std::make_unique<ContextLink>(
         o->window, [o] { o->context.makeCurrent(&o->surface); }, [o] { return &o->context; });
     o->window->OpenGLInitContext();

@@ -64,7 +64,7 @@ BENCHMARK(BM_Decimate1M)->Unit(benchmark::kMillisecond)->Iterations(10);
 // One orbit step = a mouse move with the left button held, then one full frame.
 void BM_OrbitFrame1M(benchmark::State& state) {
   PathView3D view;
-  view.resize(1000, 700);
+  view.resize(static_cast<int>(state.range(0)), static_cast<int>(state.range(0)) * 7 / 10);
   view.setMagnification(50);
   view.setData(millionSamples());
   view.show();
@@ -73,7 +73,7 @@ void BM_OrbitFrame1M(benchmark::State& state) {
     return;
   }
   auto* gl = view.findChild<QOpenGLWidget*>();
-  QPointF p(500, 350);
+  QPointF p(state.range(0) / 2.0, state.range(0) * 0.35);
   QMouseEvent press(QEvent::MouseButtonPress, p, gl->mapToGlobal(p), Qt::LeftButton,
                     Qt::LeftButton, Qt::NoModifier);
   QCoreApplication::sendEvent(gl, &press);
@@ -82,7 +82,7 @@ void BM_OrbitFrame1M(benchmark::State& state) {
   double renderMs = 0;
   for (auto _ : state) {
     p.rx() += step;
-    if (p.x() > 900 || p.x() < 100) {
+    if (p.x() > 0.9 * static_cast<double>(state.range(0)) || p.x() < 0.1 * static_cast<double>(state.range(0))) {
       step = -step;
     }
     QMouseEvent move(QEvent::MouseMove, p, gl->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
@@ -97,7 +97,7 @@ void BM_OrbitFrame1M(benchmark::State& state) {
       renderMs / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   state.counters["shown_points"] = static_cast<double>(view.displayedPointCount());
 }
-BENCHMARK(BM_OrbitFrame1M)->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK(BM_OrbitFrame1M)->Unit(benchmark::kMillisecond)->Iterations(60)->Arg(1000)->Arg(500);
 
 void BM_RenderImage1M(benchmark::State& state) {
   PathView3D view;
