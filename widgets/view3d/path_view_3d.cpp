@@ -137,6 +137,7 @@ struct PathView3D::Impl final : v3::GlHost {
 
   Preset preset = Preset::Isometric;
   bool cameraSet = false;
+  bool autoFit = true;  // the camera is a fit, not the user's: refit when resized
   bool micro = false;
   bool glReady = false;
   int vw = 0, vh = 0;  // viewport in device pixels
@@ -217,6 +218,15 @@ struct PathView3D::Impl final : v3::GlHost {
     const v3::PresetAxes a = v3::presetAxes(preset);
     scene.setPose(fit(a.dir, a.up, viewW(), viewH()));
     cameraSet = !geom.empty();
+    autoFit = true;
+  }
+
+  // Fits the data again along the current direction of view.
+  void refit() {
+    const v3::CameraPose now = scene.pose();
+    scene.setPose(fit(v3::viewDirection(now), now.up, viewW(), viewH()));
+    cameraSet = !geom.empty();
+    autoFit = true;
   }
 
   double tubeRadius(const v3::ViewWindow& w, int h) const {
@@ -257,6 +267,7 @@ struct PathView3D::Impl final : v3::GlHost {
         std::sqrt(shift2) > 0.5 * p.parallelScale || decimatedH != viewH()) {
       redecimate.start();
     }
+    autoFit = false;
     emit q->cameraChanged();
   }
 
@@ -271,6 +282,10 @@ struct PathView3D::Impl final : v3::GlHost {
     vh = h;
     interactor->UpdateSize(w, h);
     window->SetSize(w, h);
+    // A fitted view (data set before the widget had its final size) fits again.
+    if (autoFit && cameraSet) {
+      refit();
+    }
     if (!geom.empty()) {
       redecimate.start();
     }
@@ -368,6 +383,9 @@ struct PathView3D::Impl final : v3::GlHost {
     }
     if (!cameraSet && !geom.empty()) {
       applyPreset();
+    } else if (autoFit && cameraSet && !glReady) {
+      // A widget that was never shown gets no resize events: fit to its size now.
+      refit();
     }
     // What the widget shows stays in the picture: widen the view when the picture is
     // narrower than the widget.
@@ -450,9 +468,7 @@ void PathView3D::setPreset(Preset p) {
 }
 
 void PathView3D::resetCamera() {
-  const v3::CameraPose now = d_->scene.pose();
-  d_->scene.setPose(d_->fit(v3::viewDirection(now), now.up, d_->viewW(), d_->viewH()));
-  d_->cameraSet = !d_->geom.empty();
+  d_->refit();
   d_->rebuild();
   d_->gl->update();
   emit cameraChanged();
@@ -478,6 +494,7 @@ void PathView3D::setCamera(const Camera& c) {
   p.parallelScale = c.parallelScale > 0 ? c.parallelScale : 1.0;
   d_->scene.setPose(p);
   d_->cameraSet = true;
+  d_->autoFit = false;
   d_->rebuild();
   d_->gl->update();
   emit cameraChanged();
@@ -493,6 +510,14 @@ std::size_t PathView3D::sampleCount() const { return d_->geom.samples(); }
 std::size_t PathView3D::displayedPointCount() const { return d_->scene.tubeInputPoints(); }
 double PathView3D::lastFrameMs() const { return d_->frameMs; }
 
-void PathView3D::resizeEvent(QResizeEvent* e) { QWidget::resizeEvent(e); }
+void PathView3D::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  // Before the first paint the GL surface has no size of its own and the view is
+  // fitted to this widget's size (renderImage of a widget never shown uses it too).
+  if (!d_->glReady && d_->autoFit && d_->cameraSet) {
+    d_->refit();
+    d_->rebuild();
+  }
+}
 
 }  // namespace cl::gui

@@ -110,6 +110,7 @@ class View3DDisplayTest : public QObject {
   void widgetPaintsOnScreen();
   void millionSamplesAreDecimated();
   void badImageSizeGivesNullImage();
+  void fittedViewFollowsResize();
   void emptyAndMalformedDataRender();
 };
 
@@ -345,6 +346,32 @@ void View3DDisplayTest::millionSamplesAreDecimated() {
   const Vec3 shown{n[0] + 50 * (a[0] - n[0]), n[1] + 50 * (a[1] - n[1]), n[2] + 50 * (a[2] - n[2])};
   const int hue = hueOf(cl::gui::view3d::errorColour(0.97));
   QVERIFY(findHue(img, project(cam, shown, img.size()), hue, 3).has_value());
+}
+
+void View3DDisplayTest::fittedViewFollowsResize() {
+  vt::HelixSpec h;
+  PathView3D view;
+  view.resize(300, 600);  // tall and narrow: the width limits the fit
+  view.setData(vt::helixData(h));
+  view.setPreset(PathView3D::Preset::XY);
+  const double narrow = view.camera().parallelScale;
+  view.resize(1200, 600);  // wide: the height limits now, the path gets bigger
+  // (A widget never shown gets its resize event late: the picture fits it anyway.)
+  const QImage img = view.renderImage(QSize(1200, 600));
+  const double wide = view.camera().parallelScale;
+  QVERIFY2(wide < 0.7 * narrow, qPrintable(QString("%1 vs %2").arg(wide).arg(narrow)));
+  // Every sample of the path is inside the picture at the new size.
+  const auto cam = view.camera();
+  for (int i = 0; i <= 20; ++i) {
+    QVERIFY(img.rect().contains(project(cam, vt::helixActual(h, i / 20.0), img.size()).toPoint()));
+  }
+  // Once the user has moved the camera, a resize leaves it alone.
+  auto c = view.camera();
+  c.parallelScale *= 0.5;
+  view.setCamera(c);
+  view.resize(900, 600);
+  view.renderImage(QSize(900, 600));
+  QCOMPARE(view.camera().parallelScale, c.parallelScale);
 }
 
 void View3DDisplayTest::badImageSizeGivesNullImage() {
