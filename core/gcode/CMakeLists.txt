@@ -1,9 +1,5 @@
 # Toolpath import: the RS-274/NGC interpreter (LinuxCNC dialect), DXF (dxflib)
 # and CSV readers, and the scenario path types "gcode", "dxf" and "csv".
-set(cl_gcode_deps cl_util)
-if(TARGET cl_geometry)
-  list(APPEND cl_gcode_deps cl_geometry)
-endif()
 contourlab_area(cl_gcode
   SOURCES
     block.cpp
@@ -25,5 +21,5 @@ contourlab_area(cl_gcode
     source.cpp
     spline_math.cpp
     summary.cpp
-  DEPS ${cl_gcode_deps}
+  DEPS cl_geometry cl_util
   PRIVATE_DEPS PkgConfig::DXFLIB)

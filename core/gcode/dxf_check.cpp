@@ -1,6 +1,7 @@
 #include "gcode/dxf_check.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <string_view>
 
@@ -29,7 +30,7 @@ bool isReal(std::string_view s) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   double v = 0;
   auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
 // Group code ranges of the DXF reference for real and integer values.
