@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # Runs one contourlab-cli case and compares exit code, stdout, stderr and output
 # files with golden files (see tests/cli/CMakeLists.txt).
 file(REMOVE_RECURSE "${OUT}")
