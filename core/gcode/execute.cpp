@@ -39,8 +39,7 @@ int wholeNumber(const Cursor& c, const Word& w, char letter, double min) {
 
 }  // namespace
 
-void Interp::warnOnce(const std::string& key, int col, const std::string& message) {
-  if (!warned_.insert(key).second) return;
+void Interp::addWarning(int col, const std::string& message) {
   const Source& s = *sources_[static_cast<std::size_t>(src_)];
   out_.warnings.push_back(Warning{SourceLoc{s.name(), static_cast<int>(line_ + 1), col}, message});
 }
@@ -50,14 +49,15 @@ void Interp::checkCodes(const Block& b, const Cursor& c) {
     const CodeWord& g = b.g[static_cast<std::size_t>(__builtin_ctz(m))];
     CodeInfo info = gCode(g.code);
     if (info.support == Support::Refused) c.fail(g.col, gName(g.code) + ": " + info.what);
-    if (info.support == Support::Warn) warnOnce(gName(g.code), g.col, gName(g.code) + ": " + info.what);
+    if (info.support == Support::Warn)
+      warnOnce(gName(g.code), g.col, [&] { return gName(g.code) + ": " + info.what; });
   }
   for (std::uint32_t mm = b.mMask; mm; mm &= mm - 1) {
     const CodeWord& m = b.m[static_cast<std::size_t>(__builtin_ctz(mm))];
     CodeInfo info = mCode(m.code);
     if (info.support != Support::Warn) continue;
     std::string name = "M" + std::to_string(m.code);
-    warnOnce(name, m.col, name + ": " + info.what);
+    warnOnce(name, m.col, [&] { return name + ": " + info.what; });
   }
   constexpr std::uint32_t extra = Block::bit('a') | Block::bit('b') | Block::bit('c') | Block::bit('u') |
                                   Block::bit('v') | Block::bit('w') | Block::kSpindleBit;
@@ -65,8 +65,8 @@ void Interp::checkCodes(const Block& b, const Cursor& c) {
   for (char l : {'a', 'b', 'c', 'u', 'v', 'w'})
     if (b.has(l))
       warnOnce(std::string("axis ") + l, b[l].col,
-               std::string(1, upper(l)) + " words are ignored: the path has X, Y and Z only");
-  if (b.spindleNumber.set) warnOnce("$", b.spindleNumber.col, "$ (spindle number) is ignored");
+               [&] { return std::string(1, upper(l)) + " words are ignored: the path has X, Y and Z only"; });
+  if (b.spindleNumber.set) warnOnce("$", b.spindleNumber.col, [] { return std::string("$ (spindle number) is ignored"); });
 }
 
 void Interp::checkWordUse(const Block& b, int motion, const Cursor& c) const {
@@ -109,9 +109,10 @@ void Interp::executeBlock(const Block& b, Cursor& c) {
     if (b.get('f') < 0) c.fail(b['f'].col, "F must not be negative");
     if (modal_.feedMode != 930) modal_.feed = b.get('f') * unit();
     if (b.hasG(kGUnits) && (b.gCodeOf(kGUnits) == 200) != modal_.inch)
-      warnOnce("F-units", b['f'].col,
-               "F in the same block as " + gName(b.gCodeOf(kGUnits)) +
-                   " is read in the units before the change (LinuxCNC's order of execution)");
+      warnOnce("F-units", b['f'].col, [&] {
+        return "F in the same block as " + gName(b.gCodeOf(kGUnits)) +
+               " is read in the units before the change (LinuxCNC's order of execution)";
+      });
   }
   // 5-6: spindle speed, tool selection.
   if (b.has('s')) {
@@ -219,7 +220,7 @@ void Interp::g10(const Block& b, const Cursor& c) {
   if (!b.has('l')) c.fail(col, "G10 needs an L word (L1, L2, L10, L11 or L20)");
   int l = wholeNumber(c, b['l'], 'l', 0);
   if (l == 1 || l == 10 || l == 11) {
-    warnOnce("G10L" + std::to_string(l), col, "G10 L" + std::to_string(l) + " (tool table) is ignored");
+    warnOnce("G10L" + std::to_string(l), col, [&] { return "G10 L" + std::to_string(l) + " (tool table) is ignored"; });
     return;
   }
   if (l != 2 && l != 20) c.fail(b['l'].col, "G10 L" + std::to_string(l) + " is not a G10 form (L1, L2, L10, L11, L20)");

@@ -92,7 +92,12 @@ class Interp final : public ParamAccess {
   void mCodes(const Block& b, const Cursor& c);
   void nonModal(const Block& b, const Cursor& c);
   void g10(const Block& b, const Cursor& c);
-  void warnOnce(const std::string& key, int col, const std::string& message);
+  // Warns once per key; the message is only built the first time.
+  template <class MakeMessage>
+  void warnOnce(const std::string& key, int col, const MakeMessage& message) {
+    if (warned_.insert(key).second) addWarning(col, message());
+  }
+  void addWarning(int col, const std::string& message);
 
   // ---- motion (motion.cpp)
   void runMotion(int code, const Block& b, const Cursor& c, int codeCol);

@@ -71,6 +71,30 @@ TEST(Flow, IfElseifElse) {
   }
 }
 
+TEST(Flow, BranchesNotTakenAreNotEvaluated) {
+  // After a true if, the elseif condition (a division by zero) is never read.
+  Program p = run("o1 if [1]\n  G0 X1\no1 elseif [1 / 0]\n  G0 X2\no1 endif\n");
+  ASSERT_EQ(p.moves.size(), 1u);
+  EXPECT_EQ(err("o1 if [0]\n  G0 X1\no1 elseif [1 / 0]\no1 endif\n"), "error: p.ngc:3:14: division by zero");
+}
+
+TEST(Flow, AutoRestoreOnReturn) {
+  // M73 in a subroutine: its G20 and G91 are undone when it returns.
+  Program p = run("o1 sub\n  M73\n  G20 G91\n  G0 X1\no1 endsub\no1 call\nG0 X5\n");
+  ASSERT_EQ(p.moves.size(), 2u);
+  EXPECT_TRUE(near3(p.moves[0].to, Vec3(25.4, 0, 0)));
+  EXPECT_TRUE(near3(p.moves[1].to, Vec3(5, 0, 0)));  // mm and absolute again
+}
+
+TEST(Flow, MissingFile) {
+  try {
+    readGcodeFile("/nonexistent/dir/x.ngc");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(), "error: /nonexistent/dir/x.ngc: cannot open file");
+  }
+}
+
 TEST(Flow, Loops) {
   Program w = run("#1 = 0\no1 while [#1 LT 3]\n  #1 = [#1 + 1]\n  G0 X#1\no1 endwhile\n");
   EXPECT_EQ(xs(w), (std::vector<double>{1, 2, 3}));
