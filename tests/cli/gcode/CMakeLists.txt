@@ -3,7 +3,7 @@
 # program; regenerate with CONTOURLAB_UPDATE_GOLDEN=1 ctest -R cli.gcode and
 # review the diff.
 foreach(p lines_arcs inch incremental_arcs full_circles helices expressions subroutines
-          drilling splines offsets polar)
+          drilling splines offsets polar misc call_file)
   contourlab_cli_golden(NAME gcode.${p}
     ARGS gcode programs/${p}.ngc --segments
     STDOUT expected/${p}.json STDERR expected/empty.txt)
@@ -15,6 +15,9 @@ contourlab_cli_golden(NAME gcode.warnings
 contourlab_cli_golden(NAME gcode.summary
   ARGS gcode programs/lines_arcs.ngc --summary --rapid-mm-s 50
   STDOUT expected/lines_arcs.summary.json STDERR expected/empty.txt)
+contourlab_cli_golden(NAME gcode.summary_misc
+  ARGS gcode programs/misc.ngc --summary
+  STDOUT expected/misc.summary.json STDERR expected/empty.txt)
 contourlab_cli_golden(NAME gcode.summary_drilling
   ARGS gcode programs/drilling.ngc --summary
   STDOUT expected/drilling.summary.json STDERR expected/empty.txt)
