@@ -65,20 +65,23 @@ Breaks planPieces(const geo::Curve& c, const InterpolatorSettings& st, double T)
   return b;
 }
 
-void fillDerivatives(const geo::Curve& c, double u, double v, double a, Vec3& p, Vec3& vel, Vec3& acc) {
+// Point, velocity and acceleration of the reference at parameter u moving at speed v
+// with tangential acceleration a; returns the curvature there.
+double fillDerivatives(const geo::Curve& c, double u, double v, double a, Vec3& p, Vec3& vel, Vec3& acc) {
   Vec3 d1, d2;
   c.eval(u, p, d1, d2);
   double n1 = d1.norm();
   if (n1 == 0) {
     vel.setZero();
     acc.setZero();
-    return;
+    return 0.0;
   }
   Vec3 tan = d1 / n1;
   // Curvature vector (d2 minus its tangential part) / |d1|^2.
   Vec3 kvec = (d2 - d2.dot(tan) * tan) / (n1 * n1);
   vel = v * tan;
   acc = a * tan + v * v * kvec;
+  return kvec.norm();
 }
 
 }  // namespace
@@ -104,9 +107,11 @@ ReferencePath interpolate(const geo::Curve& c, const InterpolatorSettings& st, d
   r.vel.reserve(est);
   r.acc.reserve(est);
 
+  std::vector<double> kappa;  // curvature at each knot, for the chord errors
+  kappa.reserve(est);
   auto push = [&](double t, double s, double u, double v, double a) {
     Vec3 p, vel, acc;
-    fillDerivatives(c, u, v, a, p, vel, acc);
+    kappa.push_back(fillDerivatives(c, u, v, a, p, vel, acc));
     r.t.push_back(t);
     r.s.push_back(s);
     r.u.push_back(u);
@@ -152,10 +157,11 @@ ReferencePath interpolate(const geo::Curve& c, const InterpolatorSettings& st, d
     }
   }
 
-  // Chord error of each step, k ds^2 / 8 at the step's middle (exact for arcs to O(ds^4)).
+  // Chord error of each step, k ds^2 / 8 with the larger curvature of its two ends
+  // (exact for arcs to O(ds^4); no extra curve evaluations).
   for (std::size_t k = 1; k < r.size(); ++k) {
     double ds = r.s[k] - r.s[k - 1];
-    double k2 = c.curvature(0.5 * (r.u[k] + r.u[k - 1]));
+    double k2 = std::max(kappa[k], kappa[k - 1]);
     r.maxChordError = std::max(r.maxChordError, k2 * ds * ds / 8.0);
   }
   return r;

@@ -76,10 +76,7 @@ std::string unstableMessage(double limit, double t) {
 }
 
 void resizeTrace(Trace& tr, std::size_t n, int naxes, std::size_t nModels) {
-  auto res = [n](std::vector<double>& v) {
-    v.clear();
-    v.reserve(n);
-  };
+  auto res = [n](std::vector<double>& v) { v.assign(n, 0.0); };
   tr.naxes = naxes;
   res(tr.t);
   res(tr.refU);
@@ -88,13 +85,11 @@ void resizeTrace(Trace& tr, std::size_t n, int naxes, std::size_t nModels) {
   res(tr.nearestU);
   res(tr.epsControl);
   for (int a = 0; a < 3; ++a) {
-    res(tr.ref[a]);
-    res(tr.refVel[a]);
-    res(tr.refAcc[a]);
-    res(tr.pos[a]);
-    res(tr.meas[a]);
-    res(tr.err[a]);
-    res(tr.u[a]);
+    std::vector<double>* arrays[] = {&tr.ref[a], &tr.refVel[a], &tr.refAcc[a], &tr.pos[a], &tr.meas[a], &tr.err[a], &tr.u[a]};
+    for (auto* v : arrays) {
+      if (a < naxes) res(*v);
+      else v->clear();
+    }
   }
   tr.models.resize(nModels);
 }
@@ -203,24 +198,24 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
       double side = toPath.x() * -tq.y() + toPath.y() * tq.x();  // (Q - P) . left normal
       double epsSigned = side < 0 ? -nr.distance : nr.distance;
 
-      tr.t.push_back(st.t);
-      tr.refU.push_back(st.refU);
-      tr.epsReal.push_back(nr.distance);
-      tr.epsRealSigned.push_back(epsSigned);
-      tr.nearestU.push_back(nr.u);
-      tr.epsControl.push_back(ce.eps);
+      tr.t[k] = st.t;
+      tr.refU[k] = st.refU;
+      tr.epsReal[k] = nr.distance;
+      tr.epsRealSigned[k] = epsSigned;
+      tr.nearestU[k] = nr.u;
+      tr.epsControl[k] = ce.eps;
 
       Vec3 d = dist.force(st);
       for (int a = 0; a < naxes; ++a) {
         double applied = axes[a].step(u[a], d[a]);
-        tr.ref[a].push_back(st.ref[a]);
-        tr.refVel[a].push_back(st.refVel[a]);
-        tr.refAcc[a].push_back(st.refAcc[a]);
-        tr.pos[a].push_back(truePos[a]);
-        tr.meas[a].push_back(st.pos[a]);
-        tr.err[a].push_back(st.ref[a] - truePos[a]);
-        tr.u[a].push_back(applied);
         double e = st.ref[a] - truePos[a];
+        tr.ref[a][k] = st.ref[a];
+        tr.refVel[a][k] = st.refVel[a];
+        tr.refAcc[a][k] = st.refAcc[a];
+        tr.pos[a][k] = truePos[a];
+        tr.meas[a][k] = st.pos[a];
+        tr.err[a][k] = e;
+        tr.u[a][k] = applied;
         if (!(std::fabs(e) <= divergence)) throw UnstableError(unstableMessage(divergence, st.t));
       }
     }

@@ -1,13 +1,15 @@
 # Golden-file tests of contourlab-cli. Each subfolder adds its cases with
 #   contourlab_cli_golden(NAME <name> ARGS <arg>... [EXIT <code>]
 #                         [STDOUT <golden file>] [STDERR <golden file>]
-#                         [FILES <out file> <golden file> ...] [WORKDIR <dir>])
+#                         [FILES <out file> <golden file> ...] [ABSENT <out path>...]
+#                         [WORKDIR <dir>])
 # Golden paths are relative to the calling folder. In ARGS, @OUT@ is a fresh
 # empty folder for the case and @SRC@ the source tree. Run with
 #   CONTOURLAB_UPDATE_GOLDEN=1 ctest -R cli.<name>
 # to rewrite the golden files after a deliberate change (review the diff!).
+# ABSENT lists paths under @OUT@ that must not exist afterwards (no partial output).
 function(contourlab_cli_golden)
-  cmake_parse_arguments(G "" "NAME;EXIT;STDOUT;STDERR;WORKDIR" "ARGS;FILES" ${ARGN})
+  cmake_parse_arguments(G "" "NAME;EXIT;STDOUT;STDERR;WORKDIR" "ARGS;FILES;ABSENT" ${ARGN})
   if(NOT DEFINED G_EXIT)
     set(G_EXIT 0)
   endif()
@@ -34,6 +36,7 @@ function(contourlab_cli_golden)
   endif()
   string(REPLACE ";" "\\;" args_esc "${G_ARGS}")
   string(REPLACE ";" "\\;" files_esc "${files_abs}")
+  string(REPLACE ";" "\\;" absent_esc "${G_ABSENT}")
   add_test(NAME cli.${G_NAME}
     COMMAND ${CMAKE_COMMAND}
       -DCLI=$<TARGET_FILE:contourlab-cli>
@@ -42,6 +45,7 @@ function(contourlab_cli_golden)
       -DSTDOUT_GOLDEN=${stdout_abs}
       -DSTDERR_GOLDEN=${stderr_abs}
       -DFILES=${files_esc}
+      -DABSENT=${absent_esc}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${G_NAME}
       -DSRC=${PROJECT_SOURCE_DIR}
       -DWORKDIR=${G_WORKDIR}
