@@ -1,6 +1,6 @@
 # Controllers. Per-axis: P / PD / PID (pid.cpp) and their table. Contour
-# controllers on top of them (contour_registry.cpp): CCC, VG-CCC and CEC (issue 3);
-# the neuro-contouring controller joins this list.
+# controllers on top of them (contour_registry.cpp): CCC, VG-CCC and CEC (issue 3)
+# and the neuro-contouring controller (neuro/, seed 000), which adds its own sources.
 contourlab_area(cl_control
   SOURCES
     pid.cpp
@@ -11,3 +11,6 @@ contourlab_area(cl_control
     vgccc.cpp
     cec.cpp
   DEPS cl_estimate cl_util)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/neuro/CMakeLists.txt)
+  add_subdirectory(neuro)
+endif()

@@ -16,10 +16,9 @@ const ModelDesc& cecDesc() {
         ParamDesc::real("kp", "Proportional gain K_cp", "", 7.0, 0, 1e4, "seed 002 section 3: 7.").log().tune(),
         ParamDesc::real("ki", "Integral gain K_ci", "1/s", 50.0, 0, 1e6, "seed 002 section 3: 50.").log().tune(),
         ParamDesc::real("kd", "Derivative gain K_cd", "s", 0.5, 0, 1e3, "seed 002 section 3: 0.5.").log().tune(),
-        ParamDesc::boolean("signed", "Signed error",
-                           true,
-                           "true: PID on the signed contour error (lets the integral unwind when the tool "
-                           "crosses the path); false: on its magnitude, as printed in seed 002."),
+        ParamDesc::boolean("signed", "Signed error", false,
+                           "false: PID on the magnitude of the contour-error vector, as in seed 002; true: on "
+                           "the signed error, whose integral unwinds when the tool crosses the path."),
         contour::injectParam("output", "Default output: in seed 002 Fig. 2 the distributor drives the axes "
                                        "beside the position controllers."),
     };
@@ -33,7 +32,7 @@ std::unique_ptr<ContourController> makeCec(const ParamValues& v) {
 }
 
 ContourErrorController::ContourErrorController(const ParamValues& v)
-    : InjectingController(contour::injectFrom(v)), values_(v), signed_(v.get("signed", 1.0) != 0.0) {}
+    : InjectingController(contour::injectFrom(v)), values_(v), signed_(v.get("signed", 0.0) != 0.0) {}
 
 void ContourErrorController::reset(const ContourControllerContext& ctx, bool) {
   pid_ = ContourPid(values_.get("kp", 7.0), values_.get("ki", 50.0), values_.get("kd", 0.5), ctx.T);

@@ -6,15 +6,17 @@
 // and usable with any model: d falls back to the model's direction gains where it
 // has no vector.
 //
-// The paper's PID acts on the magnitude |vec|. We run it on the signed error
-// (SPEC section 9: +-|vec|) by default (`signed`: true): while the tool stays on
-// one side of the path the two are the same, but once it crosses the path the
-// magnitude's integral keeps growing and, multiplied by the flipped direction,
-// pushes the tool back across -- the signed form lets the integral unwind.
-// `signed`: false gives the paper's form literally. Default inject = "output":
-// in Fig. 2 the CEC runs beside the position controllers and its distributor
-// drives the axes directly (with seed 002's position gains of 1 the two places
-// give the same loop).
+// The paper's PID acts on the magnitude |vec| (`signed`: false, the default): its
+// integral only grows, so the push towards the path keeps building up while the
+// run lasts -- which is what holds the tool on the path in seed 002's runs (and in
+// ours: on the Table 2 and 3 paths it gives about half the mean error of the
+// signed form). `signed`: true runs the PID on the signed error (SPEC section 9:
+// +-|vec|), a linear controller whose integral unwinds when the tool crosses the
+// path, the safer choice for long runs.
+//
+// Default inject = "output": in Fig. 2 the CEC runs beside the position
+// controllers and its distributor drives the axes directly (with seed 002's
+// position gains of 1 the two places give the same loop).
 #pragma once
 
 #include "control/contour_common.h"
@@ -36,7 +38,7 @@ class ContourErrorController final : public InjectingController {
  private:
   ParamValues values_;
   ContourPid pid_;
-  bool signed_ = true;
+  bool signed_ = false;
 };
 
 }  // namespace cl

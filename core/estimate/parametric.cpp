@@ -56,22 +56,35 @@ void ParametricEstimator::reset(const EstimatorContext& ctx) {
   bisected_ = false;
 }
 
-double ParametricEstimator::f(double u, const Vec3& p) const {
-  Vec3 q, d1, d2;
-  curve_->eval(u, q, d1, d2);
-  return (q - p).dot(d1);  // seed 002 eq 4
+namespace {
+
+// Unit tangent, with the limit C''/|C''| where C' vanishes (an involute on its base
+// circle): (Q - P) . T has the sign of eq 4's f but stays informative there.
+Vec3 unitTangent(const Vec3& d1, const Vec3& d2) {
+  const double n1 = d1.norm();
+  if (n1 > est::kStationary) return d1 / n1;
+  const double n2 = d2.norm();
+  return n2 > est::kStationary ? Vec3(d2 / n2) : Vec3::Zero();
 }
 
-double ParametricEstimator::bisect(const Vec3& p, double a, double b, double fa, double speed) {
+}  // namespace
+
+double ParametricEstimator::h(double u, const Vec3& p) const {
+  Vec3 q, d1, d2;
+  curve_->eval(u, q, d1, d2);
+  return (q - p).dot(unitTangent(d1, d2));  // seed 002 eq 4, per unit speed
+}
+
+double ParametricEstimator::bisect(const Vec3& p, double a, double b, double ha, double speed) {
   bisected_ = true;
-  // f(a) < 0 < f(b): the distance falls at a and rises at b; a minimum lies between.
+  // h(a) < 0 < h(b): the distance falls at a and rises at b; a minimum lies between.
   for (int i = 0; i < st_.bisectionIterations && (b - a) * speed > st_.tolerance; ++i) {
     const double m = 0.5 * (a + b);
     if (m <= a || m >= b) break;  // the bracket is down to adjacent doubles
-    const double fm = f(m, p);
-    if ((fm < 0) == (fa < 0)) {
+    const double hm = h(m, p);
+    if ((hm < 0) == (ha < 0)) {
       a = m;
-      fa = fm;
+      ha = hm;
     } else {
       b = m;
     }
@@ -84,35 +97,40 @@ double ParametricEstimator::solve(const Vec3& p) {
   bisected_ = false;
   Vec3 q, d1, d2;
   curve_->eval(u_, q, d1, d2);
-  const double speed = std::max(d1.norm(), est::kStationary);
-  const double du = st_.window / speed;
+  const double speed = d1.norm(), bend = d2.norm();
+  // Half-width of the bracket in u for about `window` mm of arc length: the root of
+  // |C'| du + |C''| du^2 / 2 = window, which also holds where C' vanishes.
+  const double w = st_.window;
+  const double du = 2.0 * w / (speed + std::sqrt(speed * speed + 2.0 * bend * w));
   const double a = std::max(u0_, u_ - du), b = std::min(u1_, u_ + du);
-  const double fPrev = (q - p).dot(d1);
+  const double hPrev = (q - p).dot(unitTangent(d1, d2));
+  const double scale = std::max(speed, w > 0 ? w / std::max(du, 1e-300) : 1.0);
 
-  // Newton-Raphson from the previous solution (seed 002).
+  // Newton-Raphson from the previous solution (seed 002), where C' does not vanish.
   double u = u_;
   for (int i = 0; i < st_.newtonIterations; ++i) {
     if (i > 0) curve_->eval(u, q, d1, d2);
+    const double n1 = d1.norm();
+    if (!(n1 > est::kStationary)) break;  // f = 0 here says nothing
     const Vec3 r = q - p;
     const double fu = r.dot(d1);
     const double fp = d1.squaredNorm() + r.dot(d2);
     if (!(fp > 0)) break;  // not a minimum of the distance here
     const double un = std::clamp(u - fu / fp, a, b);
     ++newtonSteps_;
-    const double moved = std::fabs(un - u) * d1.norm();
-    if (moved <= st_.tolerance) return un;
+    if (std::fabs(un - u) * n1 <= st_.tolerance) return un;
     if ((un == a || un == b) && un == u) break;  // pinned at the bracket edge
     u = un;
   }
 
   // Bisection on the downhill half of the bracket.
-  if (fPrev > 0) {
-    const double fa = f(a, p);
-    return fa < 0 ? bisect(p, a, u_, fa, speed) : a;
+  if (hPrev > 0) {
+    const double ha = h(a, p);
+    return ha < 0 ? bisect(p, a, u_, ha, scale) : a;
   }
-  if (fPrev < 0) {
-    const double fb = f(b, p);
-    return fb > 0 ? bisect(p, u_, b, fPrev, speed) : b;
+  if (hPrev < 0) {
+    const double hb = h(b, p);
+    return hb > 0 ? bisect(p, u_, b, hPrev, scale) : b;
   }
   return u_;
 }

@@ -4,16 +4,19 @@
 //   (Q(u) - P) . Q'(u) = 0                                         (eq 4)
 // solved every sample by Newton-Raphson from the previous sample's solution, with
 // a bisection fallback (seed 002: "a combination of Newton-Raphson and bisection").
-// The search is confined to a bracket of +-`window_mm` of arc length around the
-// previous solution, so it follows the local foot point and never jumps to a far
-// branch of the path. The first sample starts from the exact global nearest point.
+// The search is confined to a bracket of about +-`window_mm` of arc length around
+// the previous solution, so it follows the local foot point and never jumps to a
+// far branch of the path. The first sample starts from the exact global nearest
+// point.
 //
 // f(u) = (Q - P) . Q' is the derivative of |Q - P|^2 / 2; a minimum of the distance
 // is a root where f goes from - to +, so Newton steps are taken only where
 // f' = |Q'|^2 + (Q - P) . Q'' > 0. When Newton fails (f' <= 0, the bracket edge, a
-// corner where Q' jumps, or no convergence in `newton_iterations`), bisection runs
-// on the half-bracket on the downhill side of the previous solution; without a sign
-// change there, the bracket end (the nearest point of that half) is taken.
+// corner where Q' jumps, a point where Q' vanishes, or no convergence in
+// `newton_iterations`), bisection runs on the half-bracket on the downhill side of
+// the previous solution, on h = (Q - P) . Q'/|Q'| (the sign of f, but informative
+// where Q' = 0 too, with the limit tangent there); without a sign change there,
+// the bracket end (the nearest point of that half) is taken.
 // eps = +-|Q - P| and gains along the vector (est::alongVector); 2-D and 3-D.
 #pragma once
 
@@ -48,8 +51,9 @@ class ParametricEstimator final : public EstimatorBase<ParametricEstimator> {
  private:
   // Solves eq 4 near u_ for the tool at p; returns the foot parameter.
   double solve(const Vec3& p);
-  double bisect(const Vec3& p, double a, double b, double fa, double speed);
-  double f(double u, const Vec3& p) const;
+  double bisect(const Vec3& p, double a, double b, double ha, double speed);
+  // (Q(u) - P) . T(u): eq 4 divided by |Q'|, defined also where Q' vanishes.
+  double h(double u, const Vec3& p) const;
 
   Settings st_;
   const geo::Curve* curve_ = nullptr;

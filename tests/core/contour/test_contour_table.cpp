@@ -23,7 +23,7 @@ TEST(ContourTable, CecDefaultsAreSeed002s) {
   EXPECT_EQ(d->find("ki")->def, 50.0);
   EXPECT_EQ(d->find("kd")->def, 0.5);
   EXPECT_EQ(d->find("inject")->defText, "output");
-  EXPECT_EQ(d->find("signed")->def, 1.0);
+  EXPECT_EQ(d->find("signed")->def, 0.0);  // the magnitude, as printed
 }
 
 TEST(ContourTable, CrossCoupledControllersFeedTheAxisErrorsByDefault) {

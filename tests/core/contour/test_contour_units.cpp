@@ -108,7 +108,7 @@ TEST(VgcccUnits, SplitsWithKorenAndLosVariableGains) {
 }
 
 TEST(CecUnits, DistributesAlongTheContourErrorVector) {
-  ContourErrorController c(values(cecDesc(), {{"kp", 7.0}, {"ki", 0.0}, {"kd", 0.0}}));
+  ContourErrorController c(values(cecDesc(), {{"kp", 7.0}, {"ki", 0.0}, {"kd", 0.0}, {"signed", 1.0}}));
   c.reset(ContourControllerContext{1e-3, 3, nullptr}, false);
   SampleState s;
   s.naxes = 3;

@@ -80,3 +80,17 @@ TEST(Parametric, BeyondTheEndTheEndPointIsTheFoot) {
     ASSERT_NEAR(std::fabs(e.eps), expect, 1e-12) << i;
   }
 }
+
+TEST(Parametric, LeavesTheStationaryStartOfAnInvolute) {
+  // The involute's tangent vector vanishes on its base circle (roll angle 0), where
+  // f = (Q - P) . Q' is 0 whatever the tool does; the foot must still follow.
+  auto inv = geo::makeInvolute(Vec3::Zero(), 10, 0.0, std::numbers::pi);
+  auto run = test::makeRun(*inv, 31, 1e-3, 1500, [](int k) { return std::min(0.6, 0.002 * k); },
+                           [](int k) { return 0.01 * std::sin(k / 30.0); });
+  ParametricEstimator pe;
+  pe.reset(test::contextFor(*inv, run));
+  for (const auto& s : run.samples) {
+    ContourEstimate e = pe.update(s);
+    ASSERT_NEAR(std::fabs(e.eps), inv->nearest(s.pos).distance, 1e-9) << "k=" << s.k;
+  }
+}
