@@ -69,33 +69,31 @@ class Collector : public DL_CreationAdapter {
       set(*e, {d.cx, d.cy, d.cz, d.mx, d.my, d.mz, d.ratio, d.angle1, d.angle2});
   }
   void addPolyline(const DL_PolylineData& d) override {
-    current_ = nullptr;
     if (RawEntity* e = start(RawEntity::Poly)) {
       e->flags = d.flags;
       e->elevation = d.elevation;
-      current_ = e;
+      current_ = entities.size() - 1;
     }
   }
   void addVertex(const DL_VertexData& d) override {
-    if (current_ && current_->type == RawEntity::Poly) current_->verts.emplace_back(d.x, d.y, d.z, d.bulge);
+    if (RawEntity* e = open(RawEntity::Poly)) e->verts.emplace_back(d.x, d.y, d.z, d.bulge);
   }
-  void endSequence() override { current_ = nullptr; }
+  void endSequence() override { current_ = kNone; }
   void addSpline(const DL_SplineData& d) override {
-    current_ = nullptr;
     if (RawEntity* e = start(RawEntity::Spline)) {
       e->degree = static_cast<int>(d.degree);
       e->flags = d.flags;
-      current_ = e;
+      current_ = entities.size() - 1;
     }
   }
   void addControlPoint(const DL_ControlPointData& d) override {
-    if (current_ && current_->type == RawEntity::Spline) current_->verts.emplace_back(d.x, d.y, d.z, d.w);
+    if (RawEntity* e = open(RawEntity::Spline)) e->verts.emplace_back(d.x, d.y, d.z, d.w);
   }
   void addKnot(const DL_KnotData& d) override {
-    if (current_ && current_->type == RawEntity::Spline) current_->knots.push_back(d.k);
+    if (RawEntity* e = open(RawEntity::Spline)) e->knots.push_back(d.k);
   }
   void addFitPoint(const DL_FitPointData& d) override {
-    if (current_ && current_->type == RawEntity::Spline) current_->fit.emplace_back(d.x, d.y, d.z);
+    if (RawEntity* e = open(RawEntity::Spline)) e->fit.emplace_back(d.x, d.y, d.z);
   }
 
   void addPoint(const DL_PointData&) override { ignore("POINT"); }
@@ -120,7 +118,14 @@ class Collector : public DL_CreationAdapter {
   void addImage(const DL_ImageData&) override { ignore("IMAGE"); }
 
  private:
+  // The polyline or spline that vertices, control points and knots belong to
+  // (an index: the vector may grow in between).
+  RawEntity* open(RawEntity::Type t) {
+    if (current_ == kNone || entities[current_].type != t) return nullptr;
+    return &entities[current_];
+  }
   RawEntity* start(RawEntity::Type t) {
+    current_ = kNone;
     if (inBlock_) return nullptr;  // block definitions are only drawn through INSERT
     RawEntity e;
     e.type = t;
@@ -141,7 +146,8 @@ class Collector : public DL_CreationAdapter {
   long long group_ = 0;
   int prevZero_ = 0, curZero_ = 0;
   bool inBlock_ = false;
-  RawEntity* current_ = nullptr;
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t current_ = kNone;
 };
 
 double unitScale(int insunits, bool& known) {
