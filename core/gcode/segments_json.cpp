@@ -129,13 +129,20 @@ void writeSummary(std::ostream& os, const Program& p, const Summary& s, const Su
   line("feed_length_mm", jsonNumber(s.feedLength));
   line("rapid_length_mm", jsonNumber(s.rapidLength));
   line("bounding_box_mm", "{\"min\": " + v3(s.lo) + ", \"max\": " + v3(s.hi) + "}");
-  line("feed_profile", "\"constant\"");
+  line("feed_profile", quoted(x.profile));
   line("rapid_mm_s", jsonNumber(x.rapidMmS));
-  // Without a feed for every feed move the feed and total times are unknown: null.
-  std::string feedT = s.feedTimeKnown ? jsonNumber(s.feedTime) : "null";
-  std::string totalT = s.feedTimeKnown ? jsonNumber(s.totalTime()) : "null";
-  line("cycle_time_s", "{\"feed\": " + feedT + ", \"rapid\": " + jsonNumber(s.rapidTime) + ", \"dwell\": " +
-                           jsonNumber(s.dwellTime) + ", \"total\": " + totalT + "}");
+  if (x.profile == "constant") {
+    // Without a feed for every feed move the feed and total times are unknown: null.
+    std::string feedT = s.feedTimeKnown ? jsonNumber(s.feedTime) : "null";
+    std::string totalT = s.feedTimeKnown ? jsonNumber(s.totalTime()) : "null";
+    line("cycle_time_s", "{\"feed\": " + feedT + ", \"rapid\": " + jsonNumber(s.rapidTime) + ", \"dwell\": " +
+                             jsonNumber(s.dwellTime) + ", \"total\": " + totalT + "}");
+  } else {
+    bool known = x.motionTime >= 0;
+    line("cycle_time_s", "{\"motion\": " + (known ? jsonNumber(x.motionTime) : std::string("null")) +
+                             ", \"dwell\": " + jsonNumber(s.dwellTime) + ", \"total\": " +
+                             (known ? jsonNumber(x.motionTime + s.dwellTime) : std::string("null")) + "}");
+  }
   line("blocks", std::to_string(p.blocks));
   line("warnings", std::to_string(p.warnings.size()), x.pathPieces < 0);
   if (x.pathPieces >= 0)

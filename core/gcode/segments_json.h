@@ -26,6 +26,10 @@ void writeSegments(std::ostream& os, const Program& p);
 struct SummaryExtras {
   std::string file;
   double rapidMmS = 100.0;
+  // The speed profile of the cycle time. For anything but "constant" the caller
+  // gives the motion time of the whole program (-2 = unknown: a move without a feed).
+  std::string profile = "constant";
+  double motionTime = -1.0;
   long long pathPieces = -1;  // < 0: not reported
   double pathLength = 0.0;
 };

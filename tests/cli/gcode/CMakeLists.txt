@@ -15,6 +15,11 @@ contourlab_cli_golden(NAME gcode.warnings
 contourlab_cli_golden(NAME gcode.summary
   ARGS gcode programs/lines_arcs.ngc --summary --rapid-mm-s 50
   STDOUT expected/lines_arcs.summary.json STDERR expected/empty.txt)
+# The trapezoid figure comes from core/motion's profile planner (accelerate
+# from rest, stop at corners sharper than 1 degree).
+contourlab_cli_golden(NAME gcode.summary_trapezoid
+  ARGS gcode programs/lines_arcs.ngc --summary --rapid-mm-s 50 --profile trapezoid --accel-mm-s2 500
+  STDOUT expected/lines_arcs.summary_trapezoid.json STDERR expected/empty.txt)
 contourlab_cli_golden(NAME gcode.summary_misc
   ARGS gcode programs/misc.ngc --summary
   STDOUT expected/misc.summary.json STDERR expected/empty.txt)
