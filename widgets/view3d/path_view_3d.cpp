@@ -368,7 +368,13 @@ struct PathView3D::Impl final : v3::GlHost {
     Offscreen* o = off.get();
     prepareWindow(o->window, 4);
     o->link = std::make_unique<ContextLink>(
-        o->window, [o] { o->context.makeCurrent(&o->surface); }, [o] { return &o->context; });
+        o->window,
+        [o] {
+          if (QOpenGLContext::currentContext() != &o->context) {
+            o->context.makeCurrent(&o->surface);
+          }
+        },
+        [o] { return &o->context; });
     o->window->OpenGLInitContext();
     scene.attach(o->window);
     o->ready = true;
