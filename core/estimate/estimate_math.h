@@ -113,10 +113,11 @@ inline ContourEstimate alongVector(const Vec3& v, const Vec3& t) {
   ContourEstimate out;
   const Vec3 n = leftNormalXY(t);
   const double len = v.norm();
-  out.eps = v.dot(n) < 0 ? -len : len;
+  const double eps = v.dot(n) < 0 ? -len : len;
+  out.eps = eps;
   out.vec = v;
   if (len > 0) {
-    out.dir = v / out.eps;
+    out.dir = v * (1.0 / eps);  // one division, off the critical path of eps
   } else {
     const double nn = n.norm();
     out.dir = nn > 0 ? Vec3(n / nn) : Vec3(t.unitOrthogonal());
