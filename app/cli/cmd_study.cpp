@@ -34,6 +34,11 @@ int cmdStudy(const Args& args) {
     if (!c || !m) throw InputError({pa.value("--out"), 0, 0}, "cannot write the study tables");
   });
   if (!pa.has("--quiet")) std::cout << md;
+  std::size_t unstable = 0;
+  for (const auto& r : results) unstable += r.unstable ? 1 : 0;
+  if (unstable > 0)
+    std::cerr << "warning: " << unstable << " of " << results.size()
+              << " runs diverged; their rows are marked unstable\n";
   return 0;
 }
 

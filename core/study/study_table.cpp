@@ -151,6 +151,16 @@ std::string studyMarkdown(const StudySpec& spec, const std::vector<CaseResult>& 
     }
     out += row + "\n";
   }
+  // Which runs diverged, and how.
+  std::string notes;
+  for (std::size_t i = 0; i < spec.cases.size(); ++i) {
+    if (!results[i].unstable) continue;
+    Labels l = labels(spec, spec.cases[i]);
+    notes += "- " + l.path + ", " + l.estimator + ", " + l.controller +
+             (spec.cases[i].swept ? ", " + spec.sweepKey + " " + l.value : std::string()) + ": " +
+             results[i].message + "\n";
+  }
+  if (!notes.empty()) out += "\nRuns that diverged:\n\n" + notes;
   return out;
 }
 

@@ -20,3 +20,8 @@ contourlab_cli_golden(NAME study.no_out ARGS study ${c}/matrix.study.json EXIT 2
   STDERR golden/no_out.err)
 contourlab_cli_golden(NAME study.bad_threads ARGS study ${c}/matrix.study.json --out @OUT@ --threads 0 EXIT 2
   STDERR golden/bad_threads.err)
+
+# A run that diverges is a row marked unstable (with the reason under the table and a
+# warning on stderr); the other rows and the exit code are unaffected.
+contourlab_cli_golden(NAME study.unstable ARGS study ${c}/unstable.study.json --out @OUT@
+  STDOUT golden/unstable.md STDERR golden/unstable.err FILES study.csv golden/unstable.csv)
