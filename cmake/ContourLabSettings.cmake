@@ -21,6 +21,12 @@ function(contourlab_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                          -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
                          -Woverloaded-virtual -Wnull-dereference)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports false -Wrestrict / -Wmaybe-uninitialized warnings inside
+    # libstdc++'s std::string and nlohmann::json at -O2 (GCC bug 105329); they are
+    # not in our code, so they must not fail the build.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(CONTOURLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -12,7 +12,7 @@ function(contourlab_core_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    CONTOURLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+    CONTOURLAB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   contourlab_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endfunction()

@@ -73,6 +73,7 @@ Json metricsJson(const Scenario& s, const Metrics& m) {
   Json j = Json::object();
   j["scenario"] = s.name;
   j["samples"] = m.samples;
+  if (m.feedSamples != m.samples) j["feed_samples"] = m.feedSamples;
   j["contour_error"] = statsJson(m.contour);
   Json est = Json::object();
   for (const auto& e : m.estimators)

@@ -61,7 +61,6 @@ LoadedScenario readScenario(const JsonDoc& doc) {
   // Feed.
   JsonNode feed = root.at("feed");
   s.feed = readParams(feed, feedDesc(), {});
-  if (!feed.has("rate_mm_s")) feed.fail("missing key 'rate_mm_s' in feed");
 
   // Axes: x and y, optionally z.
   JsonNode axes = root.at("axes");

@@ -103,7 +103,8 @@ void table(std::ostringstream& os, const ModelDesc& d) {
   os << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& p : d.params) {
     std::string def;
-    if (p.optional) def = "(off)";
+    if (p.required) def = "(required)";
+    else if (p.optional) def = "(off)";
     else if (p.kind == ParamKind::Choice || p.kind == ParamKind::Text) def = p.defText.empty() ? "" : "`" + p.defText + "`";
     else if (p.kind == ParamKind::Bool) def = p.def != 0 ? "true" : "false";
     else {
@@ -155,7 +156,7 @@ std::string scenarioReferenceMarkdown() {
   table(os, simulationDesc());
   os << "## Feed\n\n" << feedDesc().doc << "\n\n";
   table(os, feedDesc());
-  family(os, "Path types", geo::pathDescs());
+  family(os, "Path types", pathTypeDescs());
   family(os, "Axis plants (`axes.<axis>.plant`)", plantDescs());
   family(os, "Axis controllers (`axes.<axis>.controller`)", axisControllerDescs());
   os << "## Axis imperfections (`axes.<axis>.imperfections`)\n\n" << imperfectionsDesc().doc << "\n\n";

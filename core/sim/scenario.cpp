@@ -1,5 +1,8 @@
 #include "sim/scenario.h"
 
+#include "gcode/path_import.h"
+#include "geometry/path_json.h"
+
 namespace cl {
 
 const ModelDesc& simulationDesc() {
@@ -38,7 +41,7 @@ const ModelDesc& feedDesc() {
     m.params = {
         ParamDesc::real("rate_mm_s", "Feed", "mm/s", 10, 0, 1e5,
                         "Programmed feed along the path (G-code F words override it per move).")
-            .exclusiveMin().tune().log(),
+            .exclusiveMin().tune().log().req(),
         ParamDesc::choice("profile", "Profile", {"constant", "trapezoid", "scurve"}, "constant",
                           "constant: full feed from the first sample (as in the papers); trapezoid: "
                           "acceleration-limited, from rest to rest; scurve: jerk-limited."),
@@ -88,6 +91,18 @@ const ModelDesc& disturbanceDesc() {
     return m;
   }();
   return d;
+}
+
+std::vector<const ModelDesc*> pathTypeDescs() {
+  std::vector<const ModelDesc*> out;
+  const auto files = io::importPathDescs();
+  for (const ModelDesc* d : geo::pathDescs()) {
+    const ModelDesc* pick = d;
+    for (const ModelDesc* f : files)
+      if (f->type == d->type) pick = f;  // the reader's full key list
+    out.push_back(pick);
+  }
+  return out;
 }
 
 }  // namespace cl

@@ -48,4 +48,9 @@ const ModelDesc& simulationDesc();
 const ModelDesc& feedDesc();
 const ModelDesc& disturbanceDesc();
 
+// Every path type with its keys: the geometric types of core/geometry and the file
+// types (gcode, dxf, csv) as the readers in core/gcode describe them. For docs and
+// the GUI's path panel.
+std::vector<const ModelDesc*> pathTypeDescs();
+
 }  // namespace cl

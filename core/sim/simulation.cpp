@@ -3,6 +3,7 @@
 // sample and the compared estimators evaluated on the finished run.
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -30,20 +31,23 @@ std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode*
   return geo::buildPath(doc->root().at("path"), s.baseDir, importer);
 }
 
-ErrorStats errorStats(const std::vector<double>& e) {
+ErrorStats errorStats(const std::vector<double>& e, const std::vector<char>* counted) {
   ErrorStats st;
-  if (e.empty()) return st;
   double sum = 0, sq = 0, peak = 0;
-  for (double v : e) {
-    double a = std::fabs(v);
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (counted && !(*counted)[k]) continue;
+    double a = std::fabs(e[k]);
     sum += a;
-    sq += v * v;
+    sq += e[k] * e[k];
     peak = std::max(peak, a);
+    ++n;
   }
+  if (n == 0) return st;
   st.peak = peak;
-  st.mean = sum / static_cast<double>(e.size());
+  st.mean = sum / static_cast<double>(n);
   st.ise = sq;
-  st.rms = std::sqrt(sq / static_cast<double>(e.size()));
+  st.rms = std::sqrt(sq / static_cast<double>(n));
   return st;
 }
 
@@ -138,6 +142,25 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
   ectx.knotU = &ref.u;
   ContourControllerContext cctx{T, naxes, &path};
 
+  // Samples whose reference is on a rapid move of a G-code path are simulated but
+  // left out of the metrics: contour accuracy is a property of feed moves.
+  std::vector<char> counted;
+  const std::vector<char>* mask = nullptr;
+  if (const auto* seg = path.segments(); seg && !seg->empty()) {
+    counted.assign(N, 1);
+    bool any = false;
+    for (std::size_t k = 0; k < N; ++k) {
+      double u = ref.u[std::min(k, nRef - 1)];
+      std::size_t i = std::min(seg->size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(u))));
+      // At a joint the knot belongs to the piece it is travelling into.
+      if ((*seg)[i].kind == geo::SegmentInfo::Kind::Rapid) {
+        counted[k] = 0;
+        any = true;
+      }
+    }
+    if (any) mask = &counted;
+  }
+
   SimResult res;
   Trace& tr = res.trace;
   const int passes = s.iterations();
@@ -221,7 +244,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
     }
     PassMetrics pm;
     pm.pass = pass;
-    pm.contour = errorStats(tr.epsReal);
+    pm.contour = errorStats(tr.epsReal, mask);
     res.metrics.iterations.push_back(pm);
     cc->endPass(pass);
   }
@@ -252,6 +275,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
     Metrics::EstimatorScore sc;
     sc.name = name;
     for (std::size_t k = 0; k < tr.size(); ++k) {
+      if (mask && !counted[k]) continue;
       double diff = tr.models[i].eps[k] - tr.epsRealSigned[k];
       sc.peakDiff = std::max(sc.peakDiff, std::fabs(diff));
       sc.iseDiff += diff * diff;
@@ -260,9 +284,10 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
   }
 
   m.samples = tr.size();
-  m.contour = errorStats(tr.epsReal);
+  m.contour = errorStats(tr.epsReal, mask);
+  m.feedSamples = mask ? static_cast<std::size_t>(std::count(counted.begin(), counted.end(), 1)) : tr.size();
   for (int a = 0; a < naxes; ++a) {
-    m.tracking[a] = errorStats(tr.err[a]);
+    m.tracking[a] = errorStats(tr.err[a], mask);
     ErrorStats ue = errorStats(tr.u[a]);
     m.effortRms[a] = ue.rms;
     m.effortPeak[a] = ue.peak;

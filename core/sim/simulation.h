@@ -46,6 +46,7 @@ struct PassMetrics {
 
 struct Metrics {
   std::size_t samples = 0;
+  std::size_t feedSamples = 0;         // samples counted in the metrics (rapid moves are not)
   ErrorStats contour;                  // real contour error, last pass
   ErrorStats tracking[3];              // per axis
   double effortRms[3] = {0, 0, 0};
@@ -84,6 +85,8 @@ SimResult simulate(const Scenario& s, const SimOptions& opt = {});
 // Same, with a path already built (the GUI and studies reuse one path).
 SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt = {});
 
-ErrorStats errorStats(const std::vector<double>& e);
+// Peak, mean, RMS and ISE of e over the samples where `counted` is nonzero (all
+// samples when null).
+ErrorStats errorStats(const std::vector<double>& e, const std::vector<char>* counted = nullptr);
 
 }  // namespace cl

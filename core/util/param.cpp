@@ -152,7 +152,10 @@ ParamValues readParams(const JsonNode& node, const ModelDesc& desc,
   node.allowOnly(allowed);
   ParamValues out = defaultValues(desc);
   for (const auto& p : desc.params) {
-    if (!node.has(p.key)) continue;
+    if (!node.has(p.key)) {
+      if (p.required) node.fail("missing key '" + p.key + "' in " + node.name());
+      continue;
+    }
     JsonNode v = node.at(p.key);
     switch (p.kind) {
       case ParamKind::Real: {
