@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "util/error.h"
+#include "util/memory.h"
 
 namespace {
 
@@ -25,6 +26,7 @@ void usage(std::ostream& os) {
 
 int main(int argc, char** argv) {
   using namespace cl::cli;
+  cl::util::keepFreedMemoryForReuse();  // study runs reuse the same buffers
   if (argc < 2) {
     usage(std::cerr);
     return 2;
