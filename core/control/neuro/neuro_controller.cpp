@@ -81,8 +81,8 @@ void NeuroController::startFresh(int naxes) {
     net_.resize(inputCount(settings_.inputs, naxes), settings_.hidden, naxes);
     net_.randomize(settings_.seed, settings_.initRange);
   }
-  net_.prepare(cur_);
-  net_.prepare(prev_);
+  ring_.resize(static_cast<std::size_t>(settings_.delay) + 1);
+  for (auto& a : ring_) net_.prepare(a);
   dEdu_.setZero(naxes);
   grad_.setZero(net_.parameterCount());
 }
@@ -97,14 +97,6 @@ void NeuroController::unstable(const char* what, double value, double limit, dou
 }
 
 void NeuroController::learnFrom(const SampleState& s, const ContourEstimate& e) {
-  if (settings_.signMode == SignMode::Estimated && samples_ >= 2) {
-    // sign(dc/du) from successive changes: c(t) - c(t-1) against u(t-1) - u(t-2).
-    for (int a = 0; a < naxes_; ++a) {
-      const double p = (s.pos[a] - hist_.prevPos[a]) * (prevU_[a] - prevPrevU_[a]);
-      if (p > 0) sign_[a] = 1.0;
-      else if (p < 0) sign_[a] = -1.0;
-    }
-  }
   // eqs 14-15 (with eq 7's beta): delta_a = -(r_a - c_a) + beta eps deps/dc_a, deps/dc = -K_r.
   const double beta = settings_.beta;
   double cost = 0.0;
@@ -114,8 +106,9 @@ void NeuroController::learnFrom(const SampleState& s, const ContourEstimate& e) 
     cost += 0.5 * s.err[a] * s.err[a];
   }
   lastCost_ = cost + beta * 0.5 * e.eps * e.eps;
-  // The error at t answers the input of t-1: back-propagate through that forward pass.
-  net_.gradient(prev_, dEdu_, grad_);
+  // The error at t is attributed to the net's output of t - d (d = `jacobian_delay`):
+  // back-propagate through that forward pass.
+  net_.gradient(slot(samples_ - settings_.delay), dEdu_, grad_);
   net_.learn(grad_, settings_.eta, settings_.momentum);
   const double m = net_.maxAbsParameter();
   if (!(m <= settings_.weightLimit)) unstable("weights", m, settings_.weightLimit, s.t);
@@ -127,15 +120,24 @@ Vec3 NeuroController::outputCorrection(const SampleState& s, const ContourEstima
     hist_.prevPos = s.pos;
     hist_.prevErr = s.err;
     hist_.prevNet.setZero();
-  } else if (settings_.eta > 0) {
-    learnFrom(s, e);
+  } else {
+    if (settings_.signMode == SignMode::Estimated && samples_ >= 2) {
+      // sign(dc/du) from successive changes: c(t) - c(t-1) against u(t-1) - u(t-2).
+      for (int a = 0; a < naxes_; ++a) {
+        const double p = (s.pos[a] - hist_.prevPos[a]) * (prevU_[a] - prevPrevU_[a]);
+        if (p > 0) sign_[a] = 1.0;
+        else if (p < 0) sign_[a] = -1.0;
+      }
+    }
+    if (settings_.eta > 0 && samples_ >= settings_.delay) learnFrom(s, e);
   }
-  fillInputs(settings_.inputs, naxes_, s, e, hist_, settings_.scales, cur_.z);
-  net_.forward(cur_);
+  MlpActivations& cur = slot(samples_);
+  fillInputs(settings_.inputs, naxes_, s, e, hist_, settings_.scales, cur.z);
+  net_.forward(cur);
 
   Vec3 out = Vec3::Zero();
   for (int a = 0; a < naxes_; ++a) {
-    const double u = cur_.u[a];
+    const double u = cur.u[a];
     if (!(std::fabs(u) <= settings_.outputLimit)) unstable("output", u, settings_.outputLimit, s.t);
     out[a] = u;
   }
@@ -145,7 +147,6 @@ Vec3 NeuroController::outputCorrection(const SampleState& s, const ContourEstima
   hist_.prevNet = out;
   prevPrevU_ = prevU_;
   prevU_ = axisOutputs + out;
-  std::swap(cur_, prev_);
   ++samples_;
   return out;
 }

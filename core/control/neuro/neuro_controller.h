@@ -16,9 +16,19 @@
 // changes, sign((c_a(t) - c_a(t-1)) (u_a(t-1) - u_a(t-2))), kept when that product
 // is zero (`sign_mode` estimated).
 //
-// Timing: the error seen at sample t is the plant's answer to the input of sample
-// t-1, so the step at t back-propagates through the forward pass of t-1 (its inputs
-// and hidden outputs), then the net computes u^N(t) from the inputs of t.
+// Timing: the error seen at sample t is the plant's answer to earlier inputs, so the
+// step at t back-propagates through the forward pass of t-d (its inputs and hidden
+// outputs; d = `jacobian_delay`, 1 as in the paper: the input of t-1 is the latest
+// one the error at t can depend on), then the net computes u^N(t) from the inputs of t.
+//
+// Learning rate: with dc/du replaced by a sign, a step changes the output threshold
+// xi_k by eta |e_k| and u^N by eta e_k (1 + sum_j o_j^2) per sample, so the learning
+// loop is an integral controller of gain eta / T (1 + sum_j o_j^2) in N/(mm s) next
+// to the PID. The PID-mass loop m/1000 s^3 + (B + K_d) s^2 + K_p s + K_I is stable
+// only for K_I < 1000 (B + K_d) K_p / m (Routh): 222 (X) and 154 (Y) N/(mm s) for
+// Table 1. The paper's eta = 0.05 at T = 1 ms gives 50 (1 + sum o^2), up to 300:
+// beyond the bound, the first pass oscillates (peak 21 mm on the line). eta = 0.001
+// keeps the learning loop an order below the PID's own K_I = 20.
 //
 // Passes: reset(ctx, keepLearned = true) keeps the weights and forgets the signal
 // history and the last momentum step (the path restarts); keepLearned = false starts
@@ -32,6 +42,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "control/contour_controller.h"
 #include "control/neuro/mlp.h"
@@ -45,13 +56,14 @@ enum class SignMode { Fixed, Estimated };
 struct NeuroSettings {
   int hidden = 5;                  // L2 (Table 1: 5)
   InputSet inputs = InputSet::Paper;
-  double eta = 0.05;               // learning rate (section 3: 0.05)
+  double eta = 0.001;              // learning rate, N/mm per sample (section 3: 0.05, see docs/neuro.md)
   double momentum = 0.15;          // alpha of eqs 11, 17 (section 3: 0.15)
   double beta = 1.0;               // weight of E_c in eq 7 (the paper gives none)
   std::uint64_t seed = 1;
   double initRange = 0.5;          // initial v, xi_hidden uniform in +-initRange
-  InputScales scales;
+  NetScales scales;
   SignMode signMode = SignMode::Fixed;
+  int delay = 1;                   // samples between the net's output and the error it is blamed for
   double weightLimit = 1e6;        // |parameter| bound
   double outputLimit = 1e6;        // |u^N| bound, plant input units
   std::string weightsFile;         // initial net from a file ("" = random)
@@ -94,7 +106,9 @@ class NeuroController final : public ContourController {
   int naxes_ = 2;
   int pass_ = 0;
   Mlp net_;
-  MlpActivations cur_, prev_;
+  // Forward passes of the last d + 1 samples (sample t in slot t mod (d + 1)).
+  std::vector<MlpActivations> ring_;
+  MlpActivations& slot(int t) { return ring_[static_cast<std::size_t>(t) % ring_.size()]; }
   Eigen::VectorXd dEdu_, grad_;
   InputHistory hist_;
   Vec3 sign_ = Vec3::Ones();

@@ -25,9 +25,12 @@ const ModelDesc& neuroDesc() {
                           "net's last outputs (8 for 2 axes); errors: tracking errors now and one sample ago, the "
                           "contour error and the last outputs (independent of where the path lies); "
                           "paper_errors: both."),
-        ParamDesc::real("eta", "Learning rate eta", "", 0.05, 0, 10,
-                        "eqs 11 and 16-17 (seed 000 section 3: 0.05). 0 freezes the net: a fresh net then adds "
-                        "exactly nothing to the PID outputs.")
+        ParamDesc::real("eta", "Learning rate eta", "N/mm", 0.001, 0, 10,
+                        "eqs 11 and 16-17, per sample. With the sign of eq 16 each step moves the output threshold "
+                        "by eta times the error in mm, so eta / T acts as an extra integral gain (N/(mm s)) beside "
+                        "the PID's; the paper's 0.05 at T = 1 ms exceeds the stability bound of the Table 1 loop "
+                        "(docs/neuro.md), 0.001 learns. 0 freezes the net: a fresh net then adds exactly nothing "
+                        "to the PID outputs.")
             .log()
             .tune(),
         ParamDesc::real("momentum", "Momentum alpha", "", 0.15, 0, 0.99,
@@ -55,6 +58,9 @@ const ModelDesc& neuroDesc() {
         ParamDesc::choice("sign_mode", "sign(dc/du)", {"fixed", "estimated"}, "fixed",
                           "The plant Jacobian of eq 16 replaced by its sign: fixed +1, or estimated online from "
                           "successive changes, sign((c(t) - c(t-1)) (u(t-1) - u(t-2))) per axis."),
+        ParamDesc::integer("jacobian_delay", "Jacobian delay", 1, 1, 200,
+                           "Samples d: the error at t is back-propagated through the net's forward pass of t - d "
+                           "(eqs 12-17 with dc(t)/du(t - d)). 1 is the paper's one-step rule; see docs/neuro.md."),
         ParamDesc::real("weight_limit", "Weight bound", "", 1e6, 0, 1e300,
                         "A weight or threshold beyond this bound (or NaN) stops the run as unstable.")
             .exclusiveMin()
@@ -96,7 +102,7 @@ NeuroSettings NeuroSettings::fromValues(const ParamValues& v) {
   } catch (const std::invalid_argument& e) {
     throw InputError({}, std::string("contour.controller.inputs: ") + e.what());
   }
-  s.eta = v.get("eta", 0.05);
+  s.eta = v.get("eta", 0.001);
   s.momentum = v.get("momentum", 0.15);
   s.beta = v.get("beta", 1.0);
   s.seed = static_cast<std::uint64_t>(v.get("seed", 1));
@@ -104,6 +110,7 @@ NeuroSettings NeuroSettings::fromValues(const ParamValues& v) {
   s.scales.positionMm = v.get("position_scale_mm", 10.0);
   s.scales.errorMm = v.get("error_scale_mm", 0.1);
   s.signMode = text("sign_mode", "fixed") == "estimated" ? SignMode::Estimated : SignMode::Fixed;
+  s.delay = static_cast<int>(v.get("jacobian_delay", 1));
   s.weightLimit = v.get("weight_limit", 1e6);
   s.outputLimit = v.get("output_limit", 1e6);
   s.weightsFile = text("weights_file", "");

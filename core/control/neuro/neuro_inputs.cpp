@@ -28,7 +28,7 @@ int inputCount(InputSet set, int naxes) {
 }
 
 void fillInputs(InputSet set, int naxes, const SampleState& s, const ContourEstimate& e, const InputHistory& h,
-                const InputScales& sc, Eigen::VectorXd& z) {
+                const NetScales& sc, Eigen::VectorXd& z) {
   const double ip = 1.0 / sc.positionMm;
   const double ie = 1.0 / sc.errorMm;
   Eigen::Index i = 0;

@@ -9,8 +9,8 @@
 // hidden layer stops learning. Positions are therefore taken relative to the first
 // reference point of the pass (the path start) and divided by `position_scale_mm`;
 // tracking and contour errors (sets with errors) are divided by `error_scale_mm`.
-// Fed-back outputs stay in the plant's input units (N for the mass plants of
-// Table 1, a few units at most).
+// Fed-back outputs u^N(t-1) stay in the plant's input units (N for the mass plants
+// of Table 1, a few N at most).
 //
 // Sets (per axis a = 1..n, n = 2 or 3):
 //   paper         [r_a, c_a(t), c_a(t-1)]_a, [u_a^N(t-1)]_a           (eq 20; 8 for 2 axes)
@@ -39,7 +39,8 @@ std::string_view inputSetName(InputSet set);
 InputSet inputSetFromName(std::string_view name);
 int inputCount(InputSet set, int naxes);
 
-struct InputScales {
+// How the net's inputs are normalised: positions and errors are divided by these.
+struct NetScales {
   double positionMm = 10.0;
   double errorMm = 0.1;
 };
@@ -54,6 +55,6 @@ struct InputHistory {
 
 // Writes the inputs of `set` into z (z.size() == inputCount(set, naxes)); no allocation.
 void fillInputs(InputSet set, int naxes, const SampleState& s, const ContourEstimate& e, const InputHistory& h,
-                const InputScales& sc, Eigen::VectorXd& z);
+                const NetScales& sc, Eigen::VectorXd& z);
 
 }  // namespace cl::neuro

@@ -29,7 +29,7 @@ namespace cl::neuro {
 
 struct NeuroWeights {
   InputSet inputs = InputSet::Paper;
-  InputScales scales;
+  NetScales scales;
   int passes = 0;  // passes the net was trained for (information)
   Mlp net;
 };
