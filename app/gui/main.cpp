@@ -1,0 +1,82 @@
+// contourlab: the desktop application (SPEC section 9).
+//   contourlab [SCENARIO.json] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
+//              [--dock path|machine|control|results] [--size WxH]
+// Wiring only: the window, the panels and the engine live in widgets/ and core/.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <cstdio>
+
+#include "window/app_setup.h"
+#include "window/central_views.h"
+#include "window/main_window.h"
+#include "window/screenshot.h"
+
+namespace {
+
+int usageError(const QString& msg) {
+  std::fprintf(stderr, "error: %s\n", msg.toLocal8Bit().constData());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cl::gui::prepareApplication();
+  QApplication app(argc, argv);
+  cl::gui::setupApplication(app);
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription("ContourLab: CNC contouring-control lab");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("scenario", "Scenario file to open (JSON, as contourlab-cli reads it).");
+  const QCommandLineOption shot("screenshot", "Save the window as PNG after the first result and exit.", "file");
+  const QCommandLineOption view("view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".",
+                                "name");
+  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control or results.", "name");
+  const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
+  cli.addOptions({shot, view, dock, size});
+  cli.process(app);
+
+  const QStringList args = cli.positionalArguments();
+  if (args.size() > 1) return usageError("give at most one scenario file");
+  const bool screenshot = cli.isSet(shot);
+
+  // Screenshots are reproducible: no saved layout or session is read or written.
+  cl::gui::WindowOptions opt;
+  opt.persist = !screenshot;
+  cl::gui::MainWindow w(opt);
+
+  if (cli.isSet(view) && !w.views()->setView(cli.value(view)))
+    return usageError("unknown view '" + cli.value(view) + "' (use " +
+                      cl::gui::CentralViews::viewNames().join(", ") + ")");
+  if (cli.isSet(dock) && !w.raiseDock(cli.value(dock)))
+    return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control or results)");
+  if (cli.isSet(size)) {
+    const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(cli.value(size));
+    if (!m.hasMatch()) return usageError("--size needs WIDTHxHEIGHT, e.g. 1600x1000");
+    w.resize(m.captured(1).toInt(), m.captured(2).toInt());
+  } else if (screenshot) {
+    w.resize(1600, 1000);
+  }
+
+  cl::gui::ScreenshotTaker* taker = nullptr;
+  if (screenshot) taker = new cl::gui::ScreenshotTaker(&w, cli.value(shot), &w);
+
+  if (!args.isEmpty()) {
+    QString err;
+    if (!w.openScenario(args.first(), &err) && screenshot) {
+      // Headless use is scripted: the same one-line error and exit code as the CLI.
+      std::fprintf(stderr, "%s\n", err.toLocal8Bit().constData());
+      return 2;
+    }
+  } else {
+    w.restoreLastSession();
+  }
+  (void)taker;
+  w.show();
+  return app.exec();
+}

@@ -1,0 +1,107 @@
+// Scenario edits through the document: undo/redo, merging of one key's edits,
+// model type changes, starter paths for every drawable type, file rebasing.
+#include <gtest/gtest.h>
+
+#include "document/rebase.h"
+#include "document/scenario_document.h"
+#include "geometry/path_json.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "widget_test_util.h"
+
+using namespace cl;
+using namespace cl::gui;
+
+namespace {
+const Target kXController{Block::AxisController, 0};
+double kpX(const ScenarioDocument& d) { return d.scenario().axes[0].controller.values.get("kp"); }
+}  // namespace
+
+TEST(Document, EditUndoRedo) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  EXPECT_FALSE(doc.isModified());
+  EXPECT_EQ(kpX(doc), 5.0);
+  doc.setNumber(kXController, "kp", 7.5);
+  EXPECT_EQ(kpX(doc), 7.5);
+  EXPECT_TRUE(doc.isModified());
+  doc.undoStack()->undo();
+  EXPECT_EQ(kpX(doc), 5.0);
+  EXPECT_FALSE(doc.isModified());
+  doc.undoStack()->redo();
+  EXPECT_EQ(kpX(doc), 7.5);
+}
+
+TEST(Document, EditsOfOneKeyMergeIntoOneStep) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  for (double v : {6.0, 6.5, 7.0, 8.0}) doc.setNumber(kXController, "kp", v);
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+  doc.setNumber(kXController, "kd", 0.2);  // another key: another step
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  doc.undoStack()->undo();
+  doc.undoStack()->undo();
+  EXPECT_EQ(kpX(doc), 5.0);
+  EXPECT_EQ(doc.scenario().axes[0].controller.values.get("kd"), 0.1);
+}
+
+TEST(Document, NoChangeIsNoStep) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  doc.setNumber(kXController, "kp", 5.0);
+  EXPECT_EQ(doc.undoStack()->count(), 0);
+}
+
+TEST(Document, ModelTypeChangeTakesDefaultsAndUndoes) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  const Target plantX{Block::Plant, 0};
+  doc.setModelType(plantX, "mass_friction");
+  EXPECT_EQ(doc.scenario().axes[0].plant.type, "mass_friction");
+  EXPECT_EQ(doc.scenario().axes[0].plant.values.get("mass_kg"), 0.45);
+  doc.undoStack()->undo();
+  EXPECT_EQ(doc.scenario().axes[0].plant.type, "type1");
+  EXPECT_EQ(doc.scenario().axes[0].plant.values.get("time_constant_s"), 0.045);
+  EXPECT_EQ(doc.scenario().axes[0].plant.values.get("coulomb"), 0.2);
+}
+
+TEST(Document, AxisCountAddsAZCopyOfY) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  doc.setAxisCount(3);
+  ASSERT_EQ(doc.scenario().naxes(), 3);
+  EXPECT_EQ(doc.scenario().axes[2].name, "z");
+  EXPECT_EQ(doc.scenario().axes[2].plant.values.get("gain_per_s"), 11.5);
+  doc.undoStack()->undo();
+  EXPECT_EQ(doc.scenario().naxes(), 2);
+}
+
+TEST(Document, StarterPathsOfEveryGeometricTypeBuild) {
+  const Json current = {{"type", "circle"}, {"center", {5, 5}}, {"radius", 4}};
+  for (const ModelDesc* d : pathTypeDescs()) {
+    if (d->type == "gcode" || d->type == "dxf" || d->type == "csv") continue;
+    Scenario s = test::defaultScenario().scenario;
+    s.path = starterPath(d->type, current);
+    EXPECT_NO_THROW(buildScenarioPath(s)) << d->type << ": " << s.path.dump();
+  }
+}
+
+TEST(Document, PathValuesFromText) {
+  EXPECT_EQ(pathValueFromText("[1, 2]"), Json::array({1, 2}));
+  EXPECT_EQ(pathValueFromText("3.5"), Json(3.5));
+  EXPECT_EQ(pathValueFromText("part.ngc"), Json("part.ngc"));
+  EXPECT_EQ(pathValueFromText("[1, 2"), Json("[1, 2"));  // not JSON: kept as typed
+  EXPECT_EQ(pathValueToText(Json::array({1, 2})), "[1,2]");
+  EXPECT_EQ(pathValueToText(Json("a.dxf")), "a.dxf");
+}
+
+TEST(Document, RebaseKeepsRelativeFilesPointingAtTheSameFile) {
+  Json p = {{"type", "composite"},
+            {"segments", Json::array({Json{{"type", "gcode"}, {"file", "parts/a.ngc"}},
+                                      Json{{"type", "dxf"}, {"file", "/abs/b.dxf"}}})}};
+  rebaseFiles(p, "/work/x", "/work");
+  EXPECT_EQ(p["segments"][0]["file"], "x/parts/a.ngc");
+  EXPECT_EQ(p["segments"][1]["file"], "/abs/b.dxf");
+  rebaseFiles(p, "/work", "/work/y/z");
+  EXPECT_EQ(p["segments"][0]["file"], "/work/x/parts/a.ngc");  // outside the new folder: absolute
+}

@@ -1,0 +1,24 @@
+// Helpers shared by the widget tests.
+#pragma once
+
+#include <QString>
+
+#include <functional>
+#include <string>
+
+#include "io/scenario_io.h"
+
+namespace cl::gui::test {
+
+// A file of the source tree (resources/scenarios/default.json, ...).
+std::string sourceFile(const std::string& rel);
+// Reads a scenario from text with a file name in the source tree's scenario folder.
+io::LoadedScenario scenarioFromText(const std::string& json);
+// The default preset.
+io::LoadedScenario defaultScenario();
+// Processes events until pred() holds or the timeout passes; returns pred().
+bool waitUntil(const std::function<bool()>& pred, int timeoutMs = 20000);
+// A fresh temporary folder, removed at exit.
+QString tempDir();
+
+}  // namespace cl::gui::test

@@ -1,0 +1,73 @@
+#include "panels/model_picker.h"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPalette>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include "panels/param_form.h"
+
+namespace cl::gui {
+
+ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& noneLabel, QWidget* parent)
+    : QWidget(parent), table_(std::move(table)), hasNone_(!noneLabel.isEmpty()) {
+  lay_ = new QVBoxLayout(this);
+  lay_->setContentsMargins(0, 0, 0, 0);
+  combo_ = new QComboBox(this);
+  if (hasNone_) combo_->addItem(noneLabel, QString("none"));
+  for (const ModelDesc* d : table_)
+    combo_->addItem(QString::fromStdString(d->label), QString::fromStdString(d->type));
+  lay_->addWidget(combo_);
+  doc_ = new QLabel(this);
+  doc_->setWordWrap(true);
+  doc_->setTextFormat(Qt::PlainText);
+  QFont f = doc_->font();
+  f.setPointSizeF(f.pointSizeF() * 0.9);
+  doc_->setFont(f);
+  // Secondary text: between the text and the window colour, still well readable
+  // (palette(mid) is too faint on light themes).
+  QPalette pal = doc_->palette();
+  const QColor fg = pal.color(QPalette::WindowText), bg = pal.color(QPalette::Window);
+  pal.setColor(QPalette::WindowText, QColor((2 * fg.red() + bg.red()) / 3, (2 * fg.green() + bg.green()) / 3,
+                                            (2 * fg.blue() + bg.blue()) / 3));
+  doc_->setPalette(pal);
+  lay_->addWidget(doc_);
+  connect(combo_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    const QString t = combo_->itemData(i).toString();
+    if (t.toStdString() == type_) return;
+    emit typeChosen(t);
+  });
+}
+
+const ModelDesc* ModelPicker::desc() const { return findModel(table_, type_); }
+
+void ModelPicker::setConfig(const std::string& type, const ParamValues& values) {
+  if (type != type_ || !form_) {
+    type_ = type;
+    const QSignalBlocker b(combo_);
+    const int i = combo_->findData(QString::fromStdString(type));
+    combo_->setCurrentIndex(i);
+    rebuildForm();
+  }
+  if (form_) form_->setValues(values);
+}
+
+void ModelPicker::rebuildForm() {
+  if (form_) {
+    form_->hide();
+    form_->deleteLater();
+    form_ = nullptr;
+  }
+  const ModelDesc* d = desc();
+  doc_->setText(d ? QString::fromStdString(d->doc) : QString());
+  doc_->setVisible(d && !d->doc.empty());
+  if (!d) return;
+  form_ = new ParamForm(*d, this);
+  lay_->addWidget(form_);
+  connect(form_, &ParamForm::numberEdited, this, &ModelPicker::numberEdited);
+  connect(form_, &ParamForm::textEdited, this, &ModelPicker::textEdited);
+  connect(form_, &ParamForm::cleared, this, &ModelPicker::cleared);
+}
+
+}  // namespace cl::gui

@@ -1,0 +1,212 @@
+#include "panels/param_form.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSignalBlocker>
+#include <QSpinBox>
+
+#include <cmath>
+
+#include "panels/slider_spin.h"
+
+namespace cl::gui {
+
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+// Integer parameters with ranges beyond int (seeds) are edited as numbers.
+bool fitsInt(const ParamDesc& p) {
+  return std::isfinite(p.min) && std::isfinite(p.max) && p.min >= -2e9 && p.max <= 2e9;
+}
+
+}  // namespace
+
+QString ParamForm::labelFor(const ParamDesc& p) {
+  QString l = qs(p.label);
+  if (!p.unit.empty()) l += " [" + qs(p.unit) + "]";
+  return l;
+}
+
+QString ParamForm::tooltipFor(const ParamDesc& p) {
+  QString t = "<p>" + qs(p.doc).toHtmlEscaped() + "</p><p><i>" + qs(p.key);
+  const std::string range = p.rangeText();
+  if (!range.empty()) t += ": " + qs(range).toHtmlEscaped();
+  if (p.kind == ParamKind::Choice) {
+    QStringList c;
+    for (const auto& s : p.choices) c << qs(s);
+    t += ": one of " + c.join(", ");
+  }
+  if (p.logScale) t += " (log-scale slider)";
+  if (p.required) t += "; required in a scenario file";
+  return t + "</i></p>";
+}
+
+ParamForm::ParamForm(const ModelDesc& desc, QWidget* parent) : QWidget(parent), desc_(desc) {
+  form_ = new QFormLayout(this);
+  form_->setContentsMargins(0, 0, 0, 0);
+  // Labels wrap inside their column instead of pushing the editor onto a row of
+  // its own: every row reads the same way in a narrow dock.
+  form_->setRowWrapPolicy(QFormLayout::DontWrapRows);
+  form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form_->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  if (desc.params.empty()) {
+    auto* l = new QLabel("No parameters.", this);
+    l->setEnabled(false);
+    form_->addRow(l);
+  }
+  for (const ParamDesc& p : desc.params) {
+    QWidget* ed = makeEditor(p);
+    editors_[p.key] = ed;
+    ed->setToolTip(tooltipFor(p));
+    QWidget* field = ed;
+    if (p.optional && p.kind != ParamKind::Text) {
+      // An optional setting (saturation, ...) is off until its box is ticked.
+      field = new QWidget(this);
+      auto* h = new QHBoxLayout(field);
+      h->setContentsMargins(0, 0, 0, 0);
+      auto* on = new QCheckBox(field);
+      on->setToolTip("Off: the parameter is left out (" + qs(p.key) + " absent)");
+      h->addWidget(on);
+      h->addWidget(ed, 1);
+      ed->setEnabled(false);
+      enablers_[p.key] = on;
+      const QString key = qs(p.key);
+      connect(on, &QCheckBox::toggled, this, [this, ed, key, &p](bool checked) {
+        ed->setEnabled(checked);
+        if (!checked) {
+          emit cleared(key);
+        } else if (auto* ss = qobject_cast<SliderSpin*>(ed)) {
+          emit numberEdited(key, ss->value());
+        } else if (auto* sp = qobject_cast<QSpinBox*>(ed)) {
+          emit numberEdited(key, sp->value());
+        } else {
+          emit numberEdited(key, p.def);
+        }
+      });
+    }
+    auto* label = new QLabel(labelFor(p), this);
+    label->setWordWrap(true);
+    label->setMinimumWidth(125);
+    label->setToolTip(tooltipFor(p));
+    if (p.required) {
+      // Must be given in a scenario file (no default): shown in bold.
+      QFont f = label->font();
+      f.setBold(true);
+      label->setFont(f);
+    }
+    label->setBuddy(ed);
+    form_->addRow(label, field);
+  }
+}
+
+QWidget* ParamForm::makeEditor(const ParamDesc& p) {
+  const QString key = qs(p.key);
+  switch (p.kind) {
+    case ParamKind::Real: {
+      auto* e = new SliderSpin(p, p.tunable, this);
+      connect(e, &SliderSpin::edited, this, [this, key](double v) { emit numberEdited(key, v); });
+      return e;
+    }
+    case ParamKind::Integer: {
+      if (!fitsInt(p)) {
+        auto* e = new SliderSpin(p, false, this);
+        e->spin()->setDecimals(0);
+        connect(e, &SliderSpin::edited, this, [this, key](double v) { emit numberEdited(key, std::round(v)); });
+        return e;
+      }
+      auto* e = new QSpinBox(this);
+      e->setRange(static_cast<int>(p.min), static_cast<int>(p.max));
+      e->setValue(static_cast<int>(p.def));
+      e->setKeyboardTracking(false);
+      connect(e, &QSpinBox::valueChanged, this, [this, key](int v) { emit numberEdited(key, v); });
+      return e;
+    }
+    case ParamKind::Bool: {
+      auto* e = new QCheckBox(this);
+      e->setChecked(p.def != 0);
+      connect(e, &QCheckBox::toggled, this, [this, key](bool v) { emit numberEdited(key, v ? 1.0 : 0.0); });
+      return e;
+    }
+    case ParamKind::Choice: {
+      auto* e = new QComboBox(this);
+      for (const auto& c : p.choices) e->addItem(qs(c));
+      e->setCurrentText(qs(p.defText));
+      connect(e, &QComboBox::currentTextChanged, this, [this, key](const QString& v) { emit textEdited(key, v); });
+      return e;
+    }
+    case ParamKind::Text: {
+      auto* e = new QLineEdit(this);
+      e->setText(qs(p.defText));
+      if (p.optional) e->setPlaceholderText("(not set)");
+      connect(e, &QLineEdit::editingFinished, this, [this, key, e]() {
+        if (e->isModified()) {
+          e->setModified(false);
+          emit textEdited(key, e->text());
+        }
+      });
+      return e;
+    }
+  }
+  return new QWidget(this);
+}
+
+QWidget* ParamForm::editor(const std::string& key) const {
+  auto it = editors_.find(key);
+  return it == editors_.end() ? nullptr : it->second;
+}
+
+void ParamForm::setValues(const ParamValues& values) {
+  for (const ParamDesc& p : desc_.params) {
+    QWidget* ed = editors_[p.key];
+    const bool set = p.kind == ParamKind::Choice || p.kind == ParamKind::Text ? true : values.has(p.key);
+    if (auto it = enablers_.find(p.key); it != enablers_.end()) {
+      auto* on = static_cast<QCheckBox*>(it->second);
+      const QSignalBlocker b(on);
+      on->setChecked(values.has(p.key));
+      ed->setEnabled(values.has(p.key));
+    }
+    switch (p.kind) {
+      case ParamKind::Real:
+      case ParamKind::Integer:
+        if (auto* ss = qobject_cast<SliderSpin*>(ed)) {
+          ss->setValue(set ? values.get(p.key) : p.def);
+        } else if (auto* sp = qobject_cast<QSpinBox*>(ed)) {
+          const QSignalBlocker b(sp);
+          sp->setValue(static_cast<int>(set ? values.get(p.key) : p.def));
+        }
+        break;
+      case ParamKind::Bool: {
+        auto* cb = static_cast<QCheckBox*>(ed);
+        const QSignalBlocker b(cb);
+        cb->setChecked((set ? values.get(p.key) : p.def) != 0);
+        break;
+      }
+      case ParamKind::Choice: {
+        auto* cb = static_cast<QComboBox*>(ed);
+        const QSignalBlocker b(cb);
+        bool has = false;
+        for (const auto& [k, v] : values.texts()) has = has || k == p.key;
+        cb->setCurrentText(qs(has ? values.text(p.key) : p.defText));
+        break;
+      }
+      case ParamKind::Text: {
+        auto* le = static_cast<QLineEdit*>(ed);
+        bool has = false;
+        for (const auto& [k, v] : values.texts()) has = has || k == p.key;
+        const QString t = qs(has ? values.text(p.key) : p.defText);
+        if (le->text() != t && !le->hasFocus()) {
+          const QSignalBlocker b(le);
+          le->setText(t);
+        }
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace cl::gui

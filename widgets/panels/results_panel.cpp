@@ -1,0 +1,134 @@
+#include "panels/results_panel.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <set>
+
+#include "io/results_io.h"
+#include "plots/palette.h"
+
+namespace cl::gui {
+
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+QString num(double v) {
+  if (!std::isfinite(v)) return "–";
+  return QString::number(v, 'g', 5);
+}
+
+}  // namespace
+
+std::vector<MetricRow> metricRows(const RunOutput& out) {
+  std::vector<MetricRow> rows;
+  const Json& m = out.metrics;
+  rows.push_back({"Contour error peak", "contour_error.peak_mm", "µm", 1000});
+  rows.push_back({"Contour error mean", "contour_error.mean_mm", "µm", 1000});
+  rows.push_back({"Contour error RMS", "contour_error.rms_mm", "µm", 1000});
+  rows.push_back({"Contour error ISE", "contour_error.ise_mm2", "mm²", 1});
+  if (m.contains("estimators"))
+    for (auto it = m["estimators"].begin(); it != m["estimators"].end(); ++it) {
+      const QString n = modelLabel(it.key());
+      rows.push_back({n + ": E_peak", "estimators." + it.key() + ".peak_diff_mm", "µm", 1000});
+      rows.push_back({n + ": E_ISE", "estimators." + it.key() + ".ise_diff_mm2", "mm²", 1});
+    }
+  for (const AxisSpec& a : out.scenario.axes) {
+    rows.push_back({qs(a.name) + " tracking error peak", "tracking_error." + a.name + ".peak_mm", "µm", 1000});
+    rows.push_back({qs(a.name) + " tracking error RMS", "tracking_error." + a.name + ".rms_mm", "µm", 1000});
+  }
+  for (const AxisSpec& a : out.scenario.axes)
+    rows.push_back({qs(a.name) + " control effort RMS", "effort." + a.name + ".rms", "u", 1});
+  const std::size_t passes = m.contains("iterations") ? m["iterations"].size() : 0;
+  if (passes > 1) {
+    rows.push_back({"First pass peak", "iterations.1.peak_mm", "µm", 1000});
+    rows.push_back({QString("Pass %1 peak").arg(passes), "iterations." + std::to_string(passes) + ".peak_mm", "µm", 1000});
+  }
+  rows.push_back({"Path length", "path.length_mm", "mm", 1});
+  rows.push_back({"Duration", "path.duration_s", "s", 1});
+  rows.push_back({"Max chord error", "path.max_chord_error_mm", "µm", 1000});
+  rows.push_back({"Samples", "samples", "", 1});
+  // Paper keys that none of the rows above shows.
+  const Json& paper = out.scenario.paper;
+  if (paper.is_object() && paper.contains("values")) {
+    std::set<std::string> have;
+    for (const MetricRow& r : rows) have.insert(r.key);
+    for (auto it = paper["values"].begin(); it != paper["values"].end(); ++it)
+      if (!have.count(it.key())) {
+        const bool mm = it.key().size() > 3 && it.key().compare(it.key().size() - 3, 3, "_mm") == 0;
+        rows.push_back({qs(it.key()), it.key(), mm ? "µm" : "", mm ? 1000.0 : 1.0});
+      }
+  }
+  return rows;
+}
+
+ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
+  auto* lay = new QVBoxLayout(this);
+  header_ = new QLabel("No result yet.", this);
+  header_->setWordWrap(true);
+  lay->addWidget(header_);
+  paperNote_ = new QLabel(this);
+  paperNote_->setWordWrap(true);
+  paperNote_->setVisible(false);
+  lay->addWidget(paperNote_);
+  table_ = new QTableWidget(0, 4, this);
+  table_->setHorizontalHeaderLabels({"Quantity", "Ours", "Paper", "Ours/paper"});
+  table_->setWordWrap(true);
+  table_->verticalHeader()->setVisible(false);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setAlternatingRowColors(true);
+  lay->addWidget(table_, 1);
+}
+
+void ResultsPanel::setResult(const RunOutputPtr& out) {
+  if (!out) return;
+  header_->setText(QString("<b>%1</b><br>%2 samples, simulated in %3 ms")
+                       .arg(qs(out->scenario.name).toHtmlEscaped())
+                       .arg(out->result.metrics.samples)
+                       .arg(out->simulateMs, 0, 'f', 1));
+  const Json& paper = out->scenario.paper;
+  const bool hasPaper = paper.is_object() && paper.contains("values");
+  table_->setColumnHidden(2, !hasPaper);
+  table_->setColumnHidden(3, !hasPaper);
+  paperNote_->setVisible(hasPaper);
+  if (hasPaper)
+    paperNote_->setText("Paper: " + qs(paper.value("source", std::string("(source not given)"))) +
+                        (paper.contains("note") ? "<br><i>" + qs(paper.value("note", std::string())).toHtmlEscaped() + "</i>"
+                                                : QString()));
+  const std::vector<MetricRow> rows = metricRows(*out);
+  table_->setRowCount(static_cast<int>(rows.size()));
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    const MetricRow& row = rows[static_cast<std::size_t>(r)];
+    const Json* ours = io::metricAt(out->metrics, row.key);
+    const double ov = ours && ours->is_number() ? ours->get<double>() : NAN;
+    // The unit goes with the quantity, so the number columns stay narrow and the
+    // quantity keeps its room in a narrow dock.
+    auto* label = new QTableWidgetItem(row.unit.isEmpty() ? row.label : row.label + " [" + row.unit + "]");
+    label->setToolTip(qs(row.key));
+    table_->setItem(r, 0, label);
+    auto* o = new QTableWidgetItem(num(ov * row.scale));
+    o->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(r, 1, o);
+    QString pv, ratio;
+    if (hasPaper && paper["values"].contains(row.key) && paper["values"][row.key].is_number()) {
+      const double p = paper["values"][row.key].get<double>();
+      pv = num(p * row.scale);
+      ratio = p != 0 && std::isfinite(ov) ? QString::number(ov / p, 'f', 3) : QString("–");
+    }
+    auto* pi = new QTableWidgetItem(pv);
+    pi->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(r, 2, pi);
+    auto* ri = new QTableWidgetItem(ratio);
+    ri->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(r, 3, ri);
+  }
+}
+
+}  // namespace cl::gui

@@ -1,0 +1,43 @@
+// The Results dock: the metrics of the last run, and for paper presets the
+// paper's numbers beside ours with the ratio ours / paper.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+
+#include <vector>
+
+#include "runner/run_types.h"
+
+class QLabel;
+class QTableWidget;
+
+namespace cl::gui {
+
+// One row of the table: a label, a dotted key into metrics.json, a unit and a
+// display scale (mm shown as µm, ...).
+struct MetricRow {
+  QString label;
+  std::string key;
+  QString unit;
+  double scale = 1.0;
+};
+
+// The rows for a result: contour error, estimators, tracking, effort, passes,
+// path; then any paper key not among them.
+std::vector<MetricRow> metricRows(const RunOutput& out);
+
+class ResultsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ResultsPanel(QWidget* parent = nullptr);
+  void setResult(const RunOutputPtr& out);
+  QTableWidget* table() const { return table_; }
+
+ private:
+  QLabel* header_ = nullptr;
+  QLabel* paperNote_ = nullptr;
+  QTableWidget* table_ = nullptr;
+};
+
+}  // namespace cl::gui

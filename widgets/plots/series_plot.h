@@ -1,0 +1,75 @@
+// Time-series plots: contour error (the real one and every compared estimate),
+// tracking errors, control effort. One class draws any set of series against
+// the sample time, thinned to min/max per pixel column of the visible range; the
+// typed wrappers below decide which series a result gives.
+#pragma once
+
+#include <QColor>
+#include <QString>
+
+#include <vector>
+
+#include "plots/plot_widget.h"
+#include "runner/run_types.h"
+
+class QCPGraph;
+
+namespace cl::gui {
+
+struct Series {
+  QString name;
+  QColor color;
+  std::vector<double> y;  // one value per sample, in the plot's unit
+  Qt::PenStyle style = Qt::SolidLine;
+  double width = 1.3;
+  bool front = false;  // drawn above the other series (the real error above its estimates)
+};
+
+class SeriesPlot : public PlotWidget {
+  Q_OBJECT
+ public:
+  SeriesPlot(const QString& title, QWidget* parent = nullptr);
+  // x: sample times (ascending), shared by all series.
+  void setSeries(std::vector<double> x, std::vector<Series> series, const QString& yLabel);
+  const std::vector<Series>& series() const { return series_; }
+  void clear(const QString& message);
+
+ protected:
+  void rebuild(bool fit) override;
+  QString readout(double x, double y) const override;
+
+ private:
+  std::vector<double> x_;
+  std::vector<Series> series_;
+  std::vector<QCPGraph*> graphs_;
+};
+
+// Picks mm or µm for a set of lengths in mm: µm below half a millimetre.
+struct LengthUnit {
+  double scale;    // multiply mm by this
+  QString symbol;  // "mm" or "µm"
+};
+LengthUnit lengthUnitFor(double peakMm);
+
+class ContourErrorPlot : public SeriesPlot {
+  Q_OBJECT
+ public:
+  explicit ContourErrorPlot(QWidget* parent = nullptr) : SeriesPlot("Contour error", parent) {}
+  void setResult(const RunOutputPtr& out);
+};
+
+class TrackingPlot : public SeriesPlot {
+  Q_OBJECT
+ public:
+  explicit TrackingPlot(QWidget* parent = nullptr) : SeriesPlot("Tracking error", parent) {}
+  void setResult(const RunOutputPtr& out);
+};
+
+class EffortPlot : public SeriesPlot {
+  Q_OBJECT
+ public:
+  explicit EffortPlot(QWidget* parent = nullptr) : SeriesPlot("Control effort", parent) {}
+  void setResult(const RunOutputPtr& out);
+};
+
+}  // namespace cl::gui

@@ -1,0 +1,67 @@
+// The XY plot: the reference path and the actual tool path with the contour
+// error magnified M times around the reference, along the error vector: each
+// sample is drawn at nearest + M (actual - nearest), so the reference stays true
+// to scale and only the error grows. Equal scales on x and y. Also the knot
+// points on demand, and the control points of a path being drawn.
+#pragma once
+
+#include <QPointF>
+
+#include <vector>
+
+#include "plots/plot_widget.h"
+#include "runner/run_types.h"
+
+class QCPCurve;
+
+namespace cl::gui {
+
+// actual drawn magnified: out = nearest + m (actual - nearest), per sample.
+void magnify(const double* actual, const double* nearest, std::size_t n, double m, std::vector<double>& out);
+
+class XyPlot : public PlotWidget {
+  Q_OBJECT
+ public:
+  explicit XyPlot(QWidget* parent = nullptr);
+
+  void setResult(const RunOutputPtr& out);
+  void setMagnification(double m);
+  double magnification() const { return m_; }
+  void setShowKnots(bool on);
+  // Control points of the path being drawn (empty: none) and the selected one (-1: none).
+  void setDrawing(const std::vector<QPointF>& points, int selected);
+  // In draw mode the left button adds and drags points instead of panning.
+  void setDrawMode(bool on);
+  bool drawMode() const { return drawMode_; }
+  // Screen pixels per mm at the current zoom (hit tests of the drawing tool).
+  double pixelsPerMm() const;
+  QPointF coordAt(const QPointF& pixel) const;
+
+ signals:
+  void pressed(QPointF mm, Qt::MouseButton button, Qt::KeyboardModifiers mods);
+  void dragged(QPointF mm, Qt::MouseButtons buttons);
+  void released(QPointF mm);
+
+ protected:
+  void rebuild(bool fit) override;
+  bool needsSecondPass() override;
+  QString readout(double x, double y) const override;
+
+ private:
+  void updateMagnified();
+
+  RunOutputPtr out_;
+  double m_ = 1.0;
+  bool knots_ = false;
+  bool drawMode_ = false;
+  std::vector<double> magX_, magY_;  // every sample, magnified
+  std::vector<QPointF> drawPts_;
+  int selected_ = -1;
+  QCPCurve* ref_ = nullptr;
+  QCPCurve* act_ = nullptr;
+  QCPCurve* knotCurve_ = nullptr;
+  QCPCurve* drawCurve_ = nullptr;
+  QCPCurve* selCurve_ = nullptr;
+};
+
+}  // namespace cl::gui

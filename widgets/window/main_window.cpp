@@ -1,0 +1,209 @@
+#include "window/main_window.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QUrl>
+
+#include <cmath>
+
+#include "document/scenario_document.h"
+#include "draw/draw_model.h"
+#include "draw/draw_tool.h"
+#include "io/scenario_io.h"
+#include "panels/control_panel.h"
+#include "panels/machine_panel.h"
+#include "panels/path_panel.h"
+#include "panels/results_panel.h"
+#include "plots/xy_plot.h"
+#include "runner/sim_runner.h"
+#include "window/central_views.h"
+#include "window/presets.h"
+#include "window/run_status.h"
+
+namespace cl::gui {
+
+namespace {
+
+// Long runs show a progress bar; short ones (live tuning) never flash one.
+constexpr int kProgressDelayMs = 300;
+
+QDockWidget* makeDock(QMainWindow* w, const QString& title, const QString& name, QWidget* content) {
+  auto* dock = new QDockWidget(title, w);
+  dock->setObjectName(name);
+  auto* scroll = new QScrollArea(dock);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setWidget(content);
+  dock->setWidget(scroll);
+  return dock;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
+    : QMainWindow(parent), opt_(opt), store_(opt.persist) {
+  setObjectName("ContourLabMainWindow");
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  doc_ = new ScenarioDocument(this);
+  runner_ = new SimRunner(this);
+  views_ = new CentralViews(this);
+  setCentralWidget(views_);
+  draw_ = new DrawModel(doc_, this);
+  drawTool_ = new DrawTool(draw_, views_->xy(), doc_, this);
+  status_ = new RunStatus(this);
+  statusBar()->addWidget(status_, 1);
+  statusBar()->setSizeGripEnabled(true);
+
+  buildDocks();
+  buildMenus();
+
+  connect(doc_, &ScenarioDocument::changed, this, &MainWindow::onDocumentChanged);
+  connect(doc_, &ScenarioDocument::fileNameChanged, this, &MainWindow::updateTitle);
+  connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(runner_, &SimRunner::resultReady, this, &MainWindow::onResult);
+  connect(runner_, &SimRunner::runFailed, this, &MainWindow::onFailure);
+  connect(runner_, &SimRunner::progress, this, [this](double f) {
+    if (!progressDelay_.isActive()) status_->showProgress(f);
+  });
+  connect(runner_, &SimRunner::busyChanged, this, [this](bool busy) {
+    if (busy) {
+      progressDelay_.start();
+    } else {
+      progressDelay_.stop();
+      status_->hideProgress();
+    }
+  });
+  progressDelay_.setSingleShot(true);
+  progressDelay_.setInterval(kProgressDelayMs);
+  connect(&progressDelay_, &QTimer::timeout, this, [this]() {
+    if (runner_->busy()) status_->showProgress(0.0);
+  });
+  connect(status_, &RunStatus::cancelClicked, runner_, &SimRunner::cancel);
+  connect(draw_, &DrawModel::pointsChanged, this,
+          [this]() { views_->xy()->setDrawing(draw_->points(), draw_->selected()); });
+  connect(pathPanel_, &PathPanel::status, status_, &RunStatus::showError);
+  connect(controlPanel_, &ControlPanel::trainRequested, this, [this]() { views_->setView("learning"); });
+
+  resize(1480, 920);
+  if (opt_.persist) {
+    restoreGeometry(store_.geometry());
+    restoreState(store_.state());
+    views_->setView(store_.value("view/current", "xy"));
+    views_->setMagnification(store_.value("view/magnification", "1").toDouble());
+  }
+  status_->showMessage("Open a scenario (File > Open), pick a preset, or drop a file here.");
+  updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  pathPanel_ = new PathPanel(doc_, draw_, drawTool_);
+  machinePanel_ = new MachinePanel(doc_);
+  controlPanel_ = new ControlPanel(doc_);
+  resultsPanel_ = new ResultsPanel();
+  docks_[0] = makeDock(this, "Path", "dock-path", pathPanel_);
+  docks_[1] = makeDock(this, "Machine", "dock-machine", machinePanel_);
+  docks_[2] = makeDock(this, "Control", "dock-control", controlPanel_);
+  docks_[3] = makeDock(this, "Results", "dock-results", resultsPanel_);
+  addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
+  tabifyDockWidget(docks_[0], docks_[1]);
+  tabifyDockWidget(docks_[1], docks_[2]);
+  addDockWidget(Qt::RightDockWidgetArea, docks_[3]);
+  docks_[0]->raise();
+  resizeDocks({docks_[0], docks_[3]}, {400, 400}, Qt::Horizontal);
+}
+
+bool MainWindow::raiseDock(const QString& name) {
+  const QStringList names = {"path", "machine", "control", "results"};
+  const int i = names.indexOf(name.toLower());
+  if (i < 0) return false;
+  docks_[i]->show();
+  docks_[i]->raise();
+  return true;
+}
+
+void MainWindow::onDocumentChanged() {
+  pathPanel_->sync();
+  machinePanel_->sync();
+  controlPanel_->sync();
+  runner_->submit(doc_->scenario(), doc_->pathHint());
+}
+
+void MainWindow::onResult(const RunOutputPtr& out) {
+  views_->setResult(out);
+  resultsPanel_->setResult(out);
+  const double peak = out->result.metrics.contour.peak;
+  status_->setFigures(QString("%1 samples · %2 ms · peak ε %3 µm")
+                          .arg(out->result.metrics.samples)
+                          .arg(out->simulateMs, 0, 'f', 1)
+                          .arg(peak * 1000, 0, 'g', 4));
+  if (!out->warnings.empty())
+    status_->showMessage(QString::fromStdString(out->warnings.front()) +
+                         (out->warnings.size() > 1 ? QString(" (+%1 more)").arg(out->warnings.size() - 1) : QString()));
+  else if (out->id == runner_->lastSubmitted())
+    status_->showMessage("Ready");
+  emit resultShown(out->id);
+  if (out->id == runner_->lastSubmitted()) emit runEnded(out->id, true);
+}
+
+void MainWindow::onFailure(const RunFailure& f) {
+  // The plots keep the last good result; the edit that failed stays in the
+  // document (and can be undone), nothing is lost.
+  QString msg = QString::fromStdString(f.message);
+  if (f.kind == RunFailure::Kind::Unstable) msg += " -- the plots show the last stable run";
+  if (f.kind == RunFailure::Kind::Cancelled) status_->showMessage("Cancelled: the plots show the last finished run");
+  else status_->showError(msg);
+  emit runEnded(f.id, false);
+}
+
+void MainWindow::updateTitle() {
+  const QString name = QString::fromStdString(doc_->scenario().name);
+  const QString file = doc_->fileName();
+  QString t = "ContourLab";
+  if (!name.isEmpty()) t = name + " — " + t;
+  if (!file.isEmpty()) t += " [" + file + "]";
+  if (doc_->isModified()) t = "* " + t;
+  setWindowTitle(t);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  store_.saveLayout(saveGeometry(), saveState());
+  store_.setValue("view/current", views_->viewName());
+  store_.setValue("view/magnification", QString::number(views_->magnification()));
+  SessionStore::LastScenario last;
+  last.file = doc_->fileName();
+  last.baseDir = QString::fromStdString(doc_->scenario().baseDir);
+  if (doc_->isModified() || last.file.isEmpty())
+    last.text = QString::fromStdString(io::writeScenario(doc_->scenario()));
+  store_.saveLast(last);
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (!e->mimeData()->hasUrls()) return;
+  for (const QUrl& u : e->mimeData()->urls()) {
+    const QString f = u.toLocalFile();
+    if (f.endsWith(".json", Qt::CaseInsensitive) || !pathTypeForFile(f).isEmpty()) {
+      e->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  for (const QUrl& u : e->mimeData()->urls()) {
+    const QString f = u.toLocalFile();
+    if (f.isEmpty()) continue;
+    openAnyFile(f);
+    e->acceptProposedAction();
+    return;
+  }
+}
+
+}  // namespace cl::gui

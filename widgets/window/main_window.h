@@ -1,0 +1,108 @@
+// The main window: wires the document, the simulation runner, the docks
+// (Path, Machine, Control, Results) and the plots. It does not simulate or plot
+// by itself.
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+#include <QTimer>
+
+#include "runner/run_types.h"
+#include "window/session_store.h"
+
+class QDockWidget;
+class QMenu;
+
+namespace cl::gui {
+
+class CentralViews;
+class ControlPanel;
+class DrawModel;
+class DrawTool;
+class MachinePanel;
+class PathPanel;
+class ResultsPanel;
+class RunStatus;
+class ScenarioDocument;
+class SimRunner;
+
+struct WindowOptions {
+  // false for screenshots and tests: nothing read from or written to QSettings.
+  bool persist = true;
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(const WindowOptions& opt = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a scenario; on failure the current document stays and *error (and the
+  // status line) says why, as "error: FILE:LINE:COL: ...".
+  bool openScenario(const QString& file, QString* error = nullptr);
+  // A dropped or opened file: scenarios (.json) open, path files become the path.
+  bool openAnyFile(const QString& file, QString* error = nullptr);
+  bool saveScenario(const QString& file, QString* error = nullptr);
+  // The last session's scenario (unsaved edits included), else the default preset.
+  void restoreLastSession();
+  // Raises a dock by name: path, machine, control, results.
+  bool raiseDock(const QString& name);
+
+  ScenarioDocument* document() const { return doc_; }
+  SimRunner* runner() const { return runner_; }
+  CentralViews* views() const { return views_; }
+  PathPanel* pathPanel() const { return pathPanel_; }
+  MachinePanel* machinePanel() const { return machinePanel_; }
+  ControlPanel* controlPanel() const { return controlPanel_; }
+  ResultsPanel* resultsPanel() const { return resultsPanel_; }
+  RunStatus* runStatus() const { return status_; }
+  DrawModel* drawModel() const { return draw_; }
+  DrawTool* drawTool() const { return drawTool_; }
+
+ signals:
+  // A result reached the plots and tables (screenshots and tests wait for it).
+  void resultShown(quint64 id);
+  void runEnded(quint64 id, bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void buildFileMenu();
+  void rebuildRecentMenu();
+  void onDocumentChanged();
+  void onResult(const RunOutputPtr& out);
+  void onFailure(const RunFailure& f);
+  void updateTitle();
+  void actOpen();
+  void actSave();
+  void actSaveAs();
+  void actExportPlots();
+  void actExportTrace();
+  void actExportMetrics();
+  void actAbout();
+  QString suggestedName(const QString& ext) const;
+
+  WindowOptions opt_;
+  SessionStore store_;
+  ScenarioDocument* doc_ = nullptr;
+  SimRunner* runner_ = nullptr;
+  DrawModel* draw_ = nullptr;
+  DrawTool* drawTool_ = nullptr;
+  CentralViews* views_ = nullptr;
+  PathPanel* pathPanel_ = nullptr;
+  MachinePanel* machinePanel_ = nullptr;
+  ControlPanel* controlPanel_ = nullptr;
+  ResultsPanel* resultsPanel_ = nullptr;
+  RunStatus* status_ = nullptr;
+  QDockWidget* docks_[4] = {nullptr, nullptr, nullptr, nullptr};
+  QMenu* recentMenu_ = nullptr;
+  QTimer progressDelay_;
+  QString lastExportDir_;
+};
+
+}  // namespace cl::gui

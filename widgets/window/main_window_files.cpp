@@ -1,0 +1,255 @@
+// MainWindow: menus, files (open, save, recent, presets, last session), exports.
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+
+#include "document/rebase.h"
+#include "document/scenario_document.h"
+#include "draw/draw_tool.h"
+#include "export/image_export_dialog.h"
+#include "export/result_export.h"
+#include "panels/path_panel.h"
+#include "plots/plot_widget.h"
+#include "runner/sim_runner.h"
+#include "util/error.h"
+#include "window/central_views.h"
+#include "window/main_window.h"
+#include "window/presets.h"
+#include "window/run_status.h"
+
+namespace cl::gui {
+
+void MainWindow::buildMenus() {
+  buildFileMenu();
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  QAction* del = edit->addAction("&Delete selected point", this, [this]() { drawTool_->deleteSelected(); });
+  del->setShortcut(QKeySequence::Delete);
+  del->setToolTip("In drawing mode: removes the selected control point");
+  QAction* drawAct = edit->addAction("D&raw path in the XY plot");
+  drawAct->setCheckable(true);
+  drawAct->setShortcut(QKeySequence("Ctrl+D"));
+  connect(drawAct, &QAction::toggled, pathPanel_->drawButton(), &QAbstractButton::setChecked);
+  connect(pathPanel_->drawButton(), &QAbstractButton::toggled, drawAct, &QAction::setChecked);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  const QStringList tabNames = {"XY path", "Polar (ballbar)", "Contour error", "Tracking error",
+                                "Control effort", "Learning curve", "3-D"};
+  for (int i = 0; i < tabNames.size(); ++i) {
+    QAction* a = view->addAction(tabNames[i], this, [this, i]() { views_->setView(CentralViews::viewNames()[i]); });
+    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(i + 1)));
+  }
+  view->addAction("&Fit view", QKeySequence("Ctrl+0"), this, [this]() {
+    if (PlotWidget* p = views_->currentPlot()) p->fitView();
+  });
+  view->addSeparator();
+  for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&About ContourLab", this, &MainWindow::actAbout);
+  help->addAction("About &Qt", qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::buildFileMenu() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::actOpen);
+  recentMenu_ = file->addMenu("Open &recent");
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  QMenu* presets = file->addMenu("&Presets");
+  const QString dir = presetDir();
+  const QStringList files = presetFiles();
+  if (files.isEmpty()) presets->addAction("(no presets found)")->setEnabled(false);
+  for (const QString& rel : files) {
+    // Presets in a folder (papers/, 3d/) go in a submenu of that name.
+    QMenu* target = presets;
+    const int slash = rel.lastIndexOf('/');
+    if (slash > 0) {
+      const QString folder = rel.left(slash);
+      target = nullptr;
+      for (QAction* a : presets->actions())
+        if (a->menu() && a->text() == folder) target = a->menu();
+      if (!target) target = presets->addMenu(folder);
+    }
+    const QString path = dir + "/" + rel;
+    target->addAction(QFileInfo(rel).completeBaseName(), this, [this, path]() { openScenario(path); });
+  }
+  file->addSeparator();
+  file->addAction("&Save", QKeySequence::Save, this, &MainWindow::actSave);
+  file->addAction("Save &as…", QKeySequence::SaveAs, this, &MainWindow::actSaveAs);
+  file->addSeparator();
+  file->addAction("&Export plots…", QKeySequence("Ctrl+E"), this, &MainWindow::actExportPlots);
+  file->addAction("Export &trace (CSV)…", this, &MainWindow::actExportTrace);
+  file->addAction("Export &metrics (JSON / CSV / Markdown)…", this, &MainWindow::actExportMetrics);
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = store_.recentFiles();
+  if (recent.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
+  for (const QString& f : recent) recentMenu_->addAction(f, this, [this, f]() { openScenario(f); });
+}
+
+bool MainWindow::openScenario(const QString& file, QString* error) {
+  try {
+    io::LoadedScenario ls = io::readScenarioFile(file.toStdString());
+    doc_->load(std::move(ls), QFileInfo(file).absoluteFilePath());
+    store_.addRecent(file);
+    status_->showMessage("Opened " + file);
+    return true;
+  } catch (const InputError& e) {
+    const QString msg = QString::fromStdString(e.formatted());
+    status_->showError(msg);
+    if (error) *error = msg;
+  } catch (const std::exception& e) {
+    const QString msg = "error: " + file + ": " + QString::fromUtf8(e.what());
+    status_->showError(msg);
+    if (error) *error = msg;
+  }
+  return false;
+}
+
+bool MainWindow::openAnyFile(const QString& file, QString* error) {
+  if (file.endsWith(".json", Qt::CaseInsensitive)) return openScenario(file, error);
+  QString err;
+  if (pathPanel_->usePathFile(file, &err)) {
+    status_->showMessage("Path from " + QFileInfo(file).fileName());
+    return true;
+  }
+  status_->showError(err);
+  if (error) *error = err;
+  return false;
+}
+
+bool MainWindow::saveScenario(const QString& file, QString* error) {
+  const QString abs = QFileInfo(file).absoluteFilePath();
+  const Scenario s = rebased(doc_->scenario(), QFileInfo(abs).absolutePath().toStdString());
+  QString err;
+  if (!writeTextFile(abs, io::writeScenario(s), &err)) {
+    status_->showError(err);
+    if (error) *error = err;
+    return false;
+  }
+  if (s.baseDir != doc_->scenario().baseDir) doc_->replace(s);
+  doc_->markSaved(abs);
+  store_.addRecent(abs);
+  status_->showMessage("Saved " + abs);
+  return true;
+}
+
+void MainWindow::restoreLastSession() {
+  const SessionStore::LastScenario last = store_.last();
+  if (!last.text.isEmpty()) {
+    // Unsaved edits of the last session; the fake file name only sets the folder
+    // relative path names resolve against.
+    const QString name = QDir(last.baseDir.isEmpty() ? QDir::currentPath() : last.baseDir).filePath("(last session).json");
+    try {
+      io::LoadedScenario ls = io::readScenarioText(last.text.toStdString(), name.toStdString());
+      doc_->load(std::move(ls), last.file);
+      // Still modified against the file it came from (or never saved).
+      doc_->undoStack()->resetClean();
+      status_->showMessage("Restored the last session");
+      return;
+    } catch (const std::exception&) {
+      // Fall through to the file or the default preset.
+    }
+  }
+  if (!last.file.isEmpty() && QFileInfo::exists(last.file) && openScenario(last.file)) return;
+  const QString def = defaultScenario();
+  if (!def.isEmpty()) openScenario(def);
+}
+
+QString MainWindow::suggestedName(const QString& ext) const {
+  QString base = QFileInfo(doc_->fileName()).completeBaseName();
+  if (base.isEmpty()) base = "contourlab";
+  const QString dir = lastExportDir_.isEmpty() ? QDir::homePath() : lastExportDir_;
+  return QDir(dir).filePath(base + "." + ext);
+}
+
+void MainWindow::actOpen() {
+  const QString f = QFileDialog::getOpenFileName(
+      this, "Open", QFileInfo(doc_->fileName()).absolutePath(),
+      "Scenarios and paths (*.json *.ngc *.nc *.gcode *.tap *.dxf *.csv);;Scenarios (*.json);;All files (*)");
+  if (!f.isEmpty()) openAnyFile(f);
+}
+
+void MainWindow::actSave() {
+  if (doc_->fileName().isEmpty() || !doc_->fileName().endsWith(".json")) return actSaveAs();
+  saveScenario(doc_->fileName());
+}
+
+void MainWindow::actSaveAs() {
+  const QString f = QFileDialog::getSaveFileName(this, "Save scenario", doc_->fileName(), "Scenarios (*.json)");
+  if (f.isEmpty()) return;
+  saveScenario(f.endsWith(".json", Qt::CaseInsensitive) ? f : f + ".json");
+}
+
+void MainWindow::actExportPlots() {
+  PlotWidget* current = views_->currentPlot();
+  const QString currentName = current ? current->title() : QString("3-D view");
+  ImageExportDialog dlg(currentName, suggestedName("png"), this);
+  if (dlg.exec() != QDialog::Accepted) return;
+  const ImageExportRequest r = dlg.request();
+  lastExportDir_ = QFileInfo(r.file).absolutePath();
+  QString err;
+  if (!current && !r.all) {
+    // The 3-D view exports as a picture only.
+    const QString f = plotFileName(r.file, currentName, false, ImageFormat::Png);
+    const QImage img = views_->render3D(QSize(r.image.width, r.image.height));
+    if (img.isNull() || !img.save(f)) return status_->showError("could not export the 3-D view to " + f);
+    return status_->showMessage("Exported " + f);
+  }
+  const QStringList files = exportPlots(views_->plots(), current, r, &err);
+  if (files.isEmpty()) return status_->showError(err);
+  status_->showMessage(QString("Exported %1 file(s): %2").arg(files.size()).arg(files.join(", ")));
+}
+
+void MainWindow::actExportTrace() {
+  const RunOutputPtr out = runner_->latest();
+  if (!out) return status_->showError("no result to export yet");
+  const QString f = QFileDialog::getSaveFileName(this, "Export trace", suggestedName("csv"), "CSV (*.csv)");
+  if (f.isEmpty()) return;
+  lastExportDir_ = QFileInfo(f).absolutePath();
+  QString err;
+  if (exportTrace(*out, f, &err)) status_->showMessage("Exported " + f);
+  else status_->showError(err);
+}
+
+void MainWindow::actExportMetrics() {
+  const RunOutputPtr out = runner_->latest();
+  if (!out) return status_->showError("no result to export yet");
+  const QString f = QFileDialog::getSaveFileName(this, "Export metrics", suggestedName("json"),
+                                                 "JSON (*.json);;CSV (*.csv);;Markdown (*.md)");
+  if (f.isEmpty()) return;
+  lastExportDir_ = QFileInfo(f).absolutePath();
+  QString err;
+  if (exportMetrics(*out, f, &err)) status_->showMessage("Exported " + f);
+  else status_->showError(err);
+}
+
+void MainWindow::actAbout() {
+  QMessageBox::about(this, "About ContourLab",
+                     QString("<h3>ContourLab %1</h3>"
+                             "<p>A lab for CNC contouring control: toolpaths, axis dynamics, contour-error "
+                             "models and controllers, tuned live.</p>"
+                             "<p>The same engine runs headless as <tt>contourlab-cli</tt>.</p>")
+                         .arg(QApplication::applicationVersion()));
+}
+
+}  // namespace cl::gui

@@ -1,0 +1,48 @@
+#include "window/presets.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QDirIterator>
+#include <QFileInfo>
+
+#include <algorithm>
+
+namespace cl::gui {
+
+QString presetDir() {
+  QStringList candidates;
+  const QString env = qEnvironmentVariable("CONTOURLAB_PRESETS");
+  if (!env.isEmpty()) candidates << env;
+  const QString app = QCoreApplication::applicationDirPath();
+  candidates << app + "/../share/contourlab/scenarios"        // installed: bin/ and share/
+             << app + "/../../../resources/scenarios";        // build tree: BUILD/app/gui
+#ifdef CONTOURLAB_SOURCE_DIR
+  candidates << QString(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios";
+#endif
+  for (const QString& c : candidates)
+    if (QFileInfo(c).isDir()) return QDir(c).canonicalPath();
+  return QString();
+}
+
+QStringList presetFiles() {
+  const QString dir = presetDir();
+  if (dir.isEmpty()) return {};
+  QStringList out;
+  QDirIterator it(dir, {"*.json"}, QDir::Files, QDirIterator::Subdirectories);
+  while (it.hasNext()) out << QDir(dir).relativeFilePath(it.next());
+  // Top-level presets first, then each folder's, each group by name.
+  std::sort(out.begin(), out.end(), [](const QString& a, const QString& b) {
+    const bool da = a.contains('/'), db = b.contains('/');
+    if (da != db) return !da;
+    return a < b;
+  });
+  return out;
+}
+
+QString defaultScenario() {
+  const QString dir = presetDir();
+  const QString f = dir + "/default.json";
+  return !dir.isEmpty() && QFileInfo::exists(f) ? f : QString();
+}
+
+}  // namespace cl::gui
