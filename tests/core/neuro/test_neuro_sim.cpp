@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <regex>
 
 #include "control/neuro/neuro_weights.h"
@@ -61,25 +62,33 @@ TEST(NeuroSim, LearningCurvesOfTablesTwoAndThreeFall) {
 
 TEST(NeuroSim, TrainedNetKeepsItsAdvantageUnderACuttingForce) {
   // seed 000 Fig. 8: the net of the 50 circle passes (shipped weights), then the
-  // circle with a cutting force it never saw (2 N against the motion).
-  const std::string weights =
+  // circle with a cutting force it never saw (2 N against the motion). The preset
+  // waits in data/ until relative weights files resolve against the scenario's
+  // folder (docs/reproduction_seed000.md); here its weights_file is made absolute.
+  std::ifstream in(std::string(CONTOURLAB_SOURCE_DIR) + "/tests/core/neuro/data/seed000_fig8_circle_cutting.json");
+  ASSERT_TRUE(in);
+  const Json preset = Json::parse(in);
+  auto variant = [&](const Json* controller) {
+    Json j = preset;
+    if (controller) j["contour"]["controller"] = *controller;
+    else j.erase("contour");
+    return test::run(io::readScenarioText(j.dump(), "fig8.json"));
+  };
+  Json learning = preset["contour"]["controller"];
+  ASSERT_EQ(learning["weights_file"], "seed000_weights/table3_circle_nn50.json");
+  learning["weights_file"] =
       std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/papers/seed000_weights/table3_circle_nn50.json";
-  const std::string force = R"(, "disturbance": {"kc": 0.08, "exponent": 0.73})";
-  const double feed = 250.0 / 3.0;
-  auto pid = test::run(test::neuroScenario(test::kCircle10, feed, "", 1, test::seed000Axes(), force));
-  auto learning = test::run(test::neuroScenario(test::kCircle10, feed,
-                                                test::neuro(R"("weights_file": ")" + weights + "\""), 1,
-                                                test::seed000Axes(), force));
-  auto frozen = test::run(test::neuroScenario(test::kCircle10, feed,
-                                              test::neuro(R"("eta": 0, "weights_file": ")" + weights + "\""), 1,
-                                              test::seed000Axes(), force));
-  EXPECT_LT(learning.metrics.contour.ise, 0.2 * pid.metrics.contour.ise);
-  EXPECT_LT(frozen.metrics.contour.ise, 0.2 * pid.metrics.contour.ise);
-  EXPECT_LT(learning.metrics.contour.peak, 0.5 * pid.metrics.contour.peak);
-  // The force is really there: the same trained net without it does better.
-  auto calm = test::run(test::neuroScenario(test::kCircle10, feed,
-                                            test::neuro(R"("eta": 0, "weights_file": ")" + weights + "\"")));
-  EXPECT_LT(calm.metrics.contour.ise, frozen.metrics.contour.ise);
+  Json frozen = learning;
+  frozen["eta"] = 0;
+  const SimResult pid = variant(nullptr), nn = variant(&learning), fixed = variant(&frozen);
+  EXPECT_LT(nn.metrics.contour.ise, 0.2 * pid.metrics.contour.ise);
+  EXPECT_LT(fixed.metrics.contour.ise, 0.2 * pid.metrics.contour.ise);
+  EXPECT_LT(nn.metrics.contour.peak, 0.5 * pid.metrics.contour.peak);
+  // The force is really there: the same frozen net without it does better.
+  Json calm = preset;
+  calm.erase("disturbance");
+  calm["contour"]["controller"] = frozen;
+  EXPECT_LT(test::run(io::readScenarioText(calm.dump(), "calm.json")).metrics.contour.ise, fixed.metrics.contour.ise);
 }
 
 TEST(NeuroSim, SameSeedSameRunOtherSeedOtherRun) {
