@@ -13,10 +13,10 @@ namespace {
 constexpr double kInfD = std::numeric_limits<double>::infinity();
 
 ParamDesc pointKey(std::string key, std::string label, std::string doc) {
-  return ParamDesc::text(std::move(key), std::move(label), "", std::move(doc) + " [x, y] or [x, y, z] in mm.");
+  return ParamDesc::text(std::move(key), std::move(label), "", std::move(doc) + " [x, y] or [x, y, z] in mm.").arr();
 }
 ParamDesc pointsKey(std::string doc) {
-  return ParamDesc::text("points", "Points", "", std::move(doc) + " Array of [x, y] or [x, y, z] in mm.");
+  return ParamDesc::text("points", "Points", "", std::move(doc) + " Array of [x, y] or [x, y, z] in mm.").arr();
 }
 ParamDesc radiusKey(std::string key, std::string label, double def) {
   return ParamDesc::real(std::move(key), std::move(label), "mm", def, 0.0, kInfD, "Radius of the circle.")
@@ -32,7 +32,8 @@ ParamDesc knotsKey() {
   ParamDesc d = ParamDesc::text("knots", "Knots", "",
                                 "Non-decreasing knot vector of points + degree + 1 values; absent = clamped "
                                 "uniform knots on [0, 1]. The curve parameter runs over [knots[degree], "
-                                "knots[points]].");
+                                "knots[points]].")
+                    .arr();
   d.optional = true;
   return d;
 }
@@ -104,7 +105,7 @@ std::vector<PathType> makeTable() {
       "Rational B-spline; with degree 2, weights 1, sqrt(2)/2, ... it is an exact circle. u runs over the knot "
       "domain.",
       {degreeKey(), pointsKey("Control points, at least degree + 1."),
-       ParamDesc::text("weights", "Weights", "", "One weight > 0 per control point."), knotsKey()},
+       ParamDesc::text("weights", "Weights", "", "One weight > 0 per control point.").arr(), knotsKey()},
       {"points", "weights"});
   add("helix", "Helix",
       "Helix about a vertical axis, rising `pitch` mm per turn from the centre's height; u is the angle "
@@ -119,7 +120,7 @@ std::vector<PathType> makeTable() {
       {pointsKey("At least 2 points, no point equal to the one before.")}, {"points"});
   add("composite", "Composite",
       "Path objects joined end to start; piece i covers u in [i, i + 1] mapped onto its own domain.",
-      {ParamDesc::text("segments", "Segments", "", "Array of path objects (any type, files too)."),
+      {ParamDesc::text("segments", "Segments", "", "Array of path objects (any type, files too).").arr(),
        ParamDesc::real("gap_tolerance_mm", "Gap tolerance", "mm", 1e-6, 0, kInfD,
                        "Largest allowed distance between the end of a piece and the start of the next.")},
       {"segments"});

@@ -84,8 +84,9 @@ std::string writeScenario(const Scenario& s) { return scenarioOJson(s).dump(2) +
 
 namespace {
 
-const char* kindName(ParamKind k) {
-  switch (k) {
+const char* kindName(const ParamDesc& p) {
+  if (p.array) return "array";
+  switch (p.kind) {
     case ParamKind::Real: return "number";
     case ParamKind::Integer: return "integer";
     case ParamKind::Bool: return "boolean";
@@ -115,7 +116,7 @@ void table(std::ostringstream& os, const ModelDesc& d) {
     std::string range = p.kind == ParamKind::Choice ? std::string() : p.rangeText();
     if (p.kind == ParamKind::Choice)
       for (std::size_t i = 0; i < p.choices.size(); ++i) range += (i ? ", " : "") + ("`" + p.choices[i] + "`");
-    os << "| `" << p.key << "` | " << kindName(p.kind) << " | " << p.unit << " | " << def << " | " << range
+    os << "| `" << p.key << "` | " << kindName(p) << " | " << p.unit << " | " << def << " | " << range
        << " | " << p.doc << " |\n";
   }
   os << "\n";

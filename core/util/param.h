@@ -29,6 +29,7 @@ struct ParamDesc {
   bool tunable = false;       // offered as a live-tuning slider
   bool optional = false;      // no default: absent means "off" (e.g. saturation)
   bool required = false;      // must be given in the file (no default is used)
+  bool array = false;         // Text kind holding a JSON array (points, knots, weights, segments)
   std::vector<std::string> choices;  // for Choice
   std::string defText;               // default for Choice / Text
   std::string doc;                   // one sentence, with the seed equation it comes from
@@ -41,6 +42,7 @@ struct ParamDesc {
   ParamDesc& tune() { tunable = true; return *this; }
   ParamDesc& opt() { optional = true; return *this; }
   ParamDesc& req() { required = true; return *this; }
+  ParamDesc& arr() { array = true; return *this; }
   ParamDesc& withStep(double s) { step = s; return *this; }
   static ParamDesc integer(std::string key, std::string label, double def, double min, double max,
                            std::string doc);

@@ -1,6 +1,9 @@
 // Scenario files: located errors for every kind of bad input, and round trips.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -117,8 +120,39 @@ TEST(ScenarioIO, DocsAreUpToDate) {
 }
 
 TEST(ScenarioIO, EveryPresetReads) {
-  for (const char* f : {"default.json", "seed000_table1_pid.json", "seed001_table2_pid.json", "seed002_table1_p.json"}) {
-    std::string path = std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/" + f;
-    EXPECT_NO_THROW(io::readScenarioFile(path)) << path;
+  // Every scenario shipped under resources/scenarios. Studies (*.study.json) and saved
+  // neural-net weights (folders *_weights) are other formats with their own tests.
+  namespace fs = std::filesystem;
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios")) {
+    const std::string f = e.path().string();
+    if (e.path().extension() != ".json" || f.ends_with(".study.json")) continue;
+    if (e.path().parent_path().filename().string().ends_with("_weights")) continue;
+    EXPECT_NO_THROW(io::readScenarioFile(f)) << f;
+    ++n;
   }
+  EXPECT_GE(n, 10);
+}
+
+// The example paths run end to end; the NURBS circle is the default scenario's circle
+// drawn as a rational quadratic, so the whole run must agree with it (exact conic).
+TEST(ScenarioIO, ExamplesRunAndTheNurbsCircleEqualsTheAnalyticOne) {
+  const std::string dir = std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/";
+  for (const char* f : {"gcode_pocket.json", "dxf_slot.json", "csv_wave.json", "bezier_loop.json"}) {
+    auto ls = io::readScenarioFile(dir + "examples/" + f);
+    SimResult r = simulate(ls.scenario, *ls.path);
+    EXPECT_GT(r.metrics.samples, 1000u) << f;
+    EXPECT_GT(r.metrics.contour.peak, 0.0) << f;
+    EXPECT_LT(r.metrics.contour.peak, 0.5) << f;
+  }
+  auto a = io::readScenarioFile(dir + "default.json");
+  auto b = io::readScenarioFile(dir + "examples/nurbs_circle.json");
+  SimResult ra = simulate(a.scenario, *a.path);
+  SimResult rb = simulate(b.scenario, *b.path);
+  ASSERT_EQ(ra.metrics.samples, rb.metrics.samples);
+  double worst = 0;
+  for (std::size_t i = 0; i < ra.trace.epsReal.size(); ++i)
+    worst = std::max(worst, std::abs(ra.trace.epsReal[i] - rb.trace.epsReal[i]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(ra.metrics.contour.ise, rb.metrics.contour.ise, 1e-9 * ra.metrics.contour.ise);
 }
