@@ -91,6 +91,20 @@ TEST(NeuroSim, TrainedNetKeepsItsAdvantageUnderACuttingForce) {
   EXPECT_LT(test::run(io::readScenarioText(calm.dump(), "calm.json")).metrics.contour.ise, fixed.metrics.contour.ise);
 }
 
+TEST(NeuroSim, PaperLearningRateDestabilisesTheFirstPass) {
+  // docs/neuro.md: with the sign of eq 16, eta / T is an integral gain beside the
+  // PID; eta = 0.05 at T = 1 ms exceeds the Routh bound of the Table 1 loop (the
+  // line's first pass oscillates to ~21 mm), eta = 0.001 stays well inside it.
+  auto pid = test::run(test::preset("seed000_table2_line_pid.json"));
+  auto paper = test::preset("seed000_table2_line_nn10.json");
+  paper.scenario.sim.set("iterations", 1);
+  paper.scenario.contourController.values.set("eta", 0.05);
+  EXPECT_GT(test::run(paper).metrics.contour.peak, 20 * pid.metrics.contour.peak);
+  auto ours = test::preset("seed000_table2_line_nn10.json");
+  ours.scenario.sim.set("iterations", 1);
+  EXPECT_LT(test::run(ours).metrics.contour.peak, 1.01 * pid.metrics.contour.peak);
+}
+
 TEST(NeuroSim, SameSeedSameRunOtherSeedOtherRun) {
   auto a = test::run(test::neuroScenario(test::kCircle10, 250.0 / 3.0, test::neuro(R"("seed": 11)"), 3));
   auto b = test::run(test::neuroScenario(test::kCircle10, 250.0 / 3.0, test::neuro(R"("seed": 11)"), 3));
