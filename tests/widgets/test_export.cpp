@@ -128,3 +128,26 @@ TEST(Export, MetricsAndTraceFiles) {
   EXPECT_FALSE(exportTrace(out, "/nonexistent-dir/trace.csv", &err));
   EXPECT_TRUE(err.startsWith("cannot write /nonexistent-dir/trace.csv")) << err.toStdString();
 }
+
+TEST(Export, DialogKeepsTheRequestAndDrawsAtItsSizeHint) {
+  ImageExportDialog dlg("XY path", "/tmp/plot.png");
+  ImageExportRequest r;
+  r.all = true;
+  r.image = {ImageFormat::Svg, 1600, 900, 150};
+  r.file = "/tmp/figures/run.svg";
+  dlg.setRequest(r);
+  const ImageExportRequest back = dlg.request();
+  EXPECT_TRUE(back.all);
+  EXPECT_EQ(back.image.format, ImageFormat::Svg);
+  EXPECT_EQ(back.image.width, 1600);
+  EXPECT_EQ(back.image.height, 900);
+  EXPECT_EQ(back.image.dpi, 150);
+  EXPECT_EQ(back.file, r.file);
+  dlg.show();
+  const QImage img = dlg.grab().toImage();
+  EXPECT_GE(img.width(), dlg.sizeHint().width());
+  EXPECT_GT(distinctColours(img), 8);
+  // For looking at the dialog: CONTOURLAB_SHOT_DIR=/tmp/shots test_widgets
+  const QString dir = qEnvironmentVariable("CONTOURLAB_SHOT_DIR");
+  if (!dir.isEmpty()) img.save(dir + "/export_dialog.png");
+}

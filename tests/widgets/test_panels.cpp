@@ -5,6 +5,9 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QSlider>
 
 #include "control/axis_controller.h"
@@ -17,6 +20,7 @@
 #include "panels/slider_spin.h"
 #include "runner/sim_runner.h"
 #include "widget_test_util.h"
+#include "window/central_views.h"
 #include "window/main_window.h"
 #include "window/run_status.h"
 
@@ -119,4 +123,31 @@ TEST(Panels, ChoosingAContourControllerThatNeedsAnEstimatorSaysSo) {
     return !w.runner()->busy() && w.runner()->latest()->scenario.contourController.type == "ccc";
   }));
   EXPECT_FALSE(w.runStatus()->isError());
+}
+
+TEST(Panels, TrainRunsThePassesWithProgressAndAgainOnASecondPress) {
+  if (!findModel(contourControllerDescs(), "neuro")) GTEST_SKIP() << "no neuro controller in the table";
+  MainWindow w(WindowOptions{false});
+  w.show();
+  ASSERT_TRUE(w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/default.json"))));
+  ASSERT_TRUE(test::waitUntil([&] { return w.runner()->latest() && !w.runner()->busy(); }));
+  ControlPanel* cp = w.controlPanel();
+  ASSERT_FALSE(cp->trainButton()->isEnabled());  // not the neuro controller yet
+  w.document()->setModelType(Target{Block::Estimator, 0}, "knot_point");
+  w.document()->setModelType(Target{Block::ContourController, 0}, "neuro");
+  ASSERT_TRUE(cp->trainButton()->isEnabled());
+  cp->passesSpin()->setValue(3);
+  cp->trainButton()->click();
+  EXPECT_EQ(w.views()->viewName(), "learning");
+  EXPECT_TRUE(w.runStatus()->progressBar()->isVisible());
+  ASSERT_TRUE(test::waitUntil([&] {
+    return !w.runner()->busy() && w.runner()->latest()->result.metrics.iterations.size() == 3;
+  }));
+  EXPECT_EQ(w.document()->scenario().iterations(), 3);
+  EXPECT_FALSE(w.runStatus()->progressBar()->isVisible());
+  // The same passes again: the document does not change, the net is trained anew.
+  const quint64 first = w.runner()->latest()->id;
+  cp->trainButton()->click();
+  ASSERT_TRUE(test::waitUntil([&] { return !w.runner()->busy() && w.runner()->latest()->id > first; }));
+  EXPECT_EQ(w.runner()->latest()->result.metrics.iterations.size(), 3u);
 }

@@ -77,10 +77,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     train_->setToolTip("Runs the passes with the neuro controller and shows the learning curve");
     nl->addRow(train_);
     lay->addWidget(nnBox_);
-    connect(train_, &QPushButton::clicked, this, [this]() {
-      doc_->setNumber(Target{Block::Simulation, 0}, "iterations", passes_->value());
-      emit trainRequested();
-    });
+    connect(train_, &QPushButton::clicked, this, [this]() { emit trainRequested(passes_->value()); });
   }
 
   auto* cmpBox = new QGroupBox("Compare estimators (on every run)", this);

@@ -33,10 +33,13 @@ class ControlPanel : public QWidget {
   QListWidget* compareList() const { return compare_; }
   // Null when the table has no neuro controller.
   QPushButton* trainButton() const { return train_; }
+  QSpinBox* passesSpin() const { return passes_; }
 
  signals:
-  // Train pressed: the passes are set; the main window shows the learning curve.
-  void trainRequested();
+  // Train pressed: the main window sets the passes (one undo step), runs them
+  // (again, if the passes were already set) with a progress bar and shows the
+  // learning curve.
+  void trainRequested(int passes);
 
  private:
   ScenarioDocument* doc_;

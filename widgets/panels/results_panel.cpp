@@ -2,6 +2,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -20,6 +21,30 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 QString num(double v) {
   if (!std::isfinite(v)) return "–";
   return QString::number(v, 'g', 5);
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A row for a metrics key that the fixed rows do not cover (a paper value):
+// "iterations.N.peak_mm" reads "Pass N peak", lengths show in µm, areas in mm².
+MetricRow rowForKey(const std::string& key) {
+  const bool mm = endsWith(key, "_mm"), mm2 = endsWith(key, "_mm2");
+  const QString unit = mm ? "µm" : mm2 ? "mm²" : "";
+  const double scale = mm ? 1000.0 : 1.0;
+  const QStringList parts = qs(key).split('.');
+  if (parts.size() == 3 && parts[0] == "iterations") {
+    bool ok = false;
+    const int pass = parts[1].toInt(&ok);
+    if (ok) {
+      QString what = parts[2];
+      what.remove(QRegularExpression("_mm2?$"));
+      if (what == "ise") what = "ISE";
+      return {QString("Pass %1 %2").arg(pass).arg(what), key, unit, scale};
+    }
+  }
+  return {qs(key), key, unit, scale};
 }
 
 }  // namespace
@@ -58,10 +83,7 @@ std::vector<MetricRow> metricRows(const RunOutput& out) {
     std::set<std::string> have;
     for (const MetricRow& r : rows) have.insert(r.key);
     for (auto it = paper["values"].begin(); it != paper["values"].end(); ++it)
-      if (!have.count(it.key())) {
-        const bool mm = it.key().size() > 3 && it.key().compare(it.key().size() - 3, 3, "_mm") == 0;
-        rows.push_back({qs(it.key()), it.key(), mm ? "µm" : "", mm ? 1000.0 : 1.0});
-      }
+      if (!have.count(it.key())) rows.push_back(rowForKey(it.key()));
   }
   return rows;
 }

@@ -87,7 +87,7 @@ MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
   connect(draw_, &DrawModel::pointsChanged, this,
           [this]() { views_->xy()->setDrawing(draw_->points(), draw_->selected()); });
   connect(pathPanel_, &PathPanel::status, status_, &RunStatus::showError);
-  connect(controlPanel_, &ControlPanel::trainRequested, this, [this]() { views_->setView("learning"); });
+  connect(controlPanel_, &ControlPanel::trainRequested, this, &MainWindow::train);
 
   resize(1480, 920);
   if (opt_.persist) {
@@ -117,6 +117,19 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, docks_[3]);
   docks_[0]->raise();
   resizeDocks({docks_[0], docks_[3]}, {400, 400}, Qt::Horizontal);
+}
+
+void MainWindow::train(int passes) {
+  views_->setView("learning");
+  const bool same = doc_->scenario().iterations() == passes;
+  doc_->setNumber(Target{Block::Simulation, 0}, "iterations", passes);
+  // Pressing Train again trains a fresh net again (the document did not change,
+  // so nothing else would run it).
+  if (same) runner_->submit(doc_->scenario(), doc_->pathHint());
+  // Training is long work by definition: the progress bar and Cancel show at once.
+  progressDelay_.stop();
+  status_->showProgress(0.0);
+  status_->showMessage(QString("Training: %1 passes").arg(passes));
 }
 
 bool MainWindow::raiseDock(const QString& name) {

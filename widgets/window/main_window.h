@@ -45,6 +45,9 @@ class MainWindow : public QMainWindow {
   bool saveScenario(const QString& file, QString* error = nullptr);
   // The last session's scenario (unsaved edits included), else the default preset.
   void restoreLastSession();
+  // Runs `passes` passes of the current scenario (the Train button) and shows the
+  // learning curve.
+  void train(int passes);
   // Raises a dock by name: path, machine, control, results.
   bool raiseDock(const QString& name);
 
