@@ -1,6 +1,6 @@
 // contourlab: the desktop application (SPEC section 9).
 //   contourlab [SCENARIO.json] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
-//              [--dock path|machine|control|results] [--size WxH]
+//              [--dock path|machine|control|results|cutting] [--size WxH]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Save the window as PNG after the first result and exit.", "file");
   const QCommandLineOption view("view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".",
                                 "name");
-  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control or results.", "name");
+  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results or cutting.", "name");
   const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
   cli.addOptions({shot, view, dock, size});
   cli.process(app);
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     return usageError("unknown view '" + cli.value(view) + "' (use " +
                       cl::gui::CentralViews::viewNames().join(", ") + ")");
   if (cli.isSet(dock) && !w.raiseDock(cli.value(dock)))
-    return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control or results)");
+    return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control, results or cutting)");
   if (cli.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(cli.value(size));
     if (!m.hasMatch()) return usageError("--size needs WIDTHxHEIGHT, e.g. 1600x1000");

@@ -14,6 +14,7 @@
 #include "draw/draw_tool.h"
 #include "io/scenario_io.h"
 #include "panels/control_panel.h"
+#include "panels/cutting_panel.h"
 #include "panels/machine_panel.h"
 #include "panels/path_panel.h"
 #include "panels/results_panel.h"
@@ -107,13 +108,16 @@ void MainWindow::buildDocks() {
   machinePanel_ = new MachinePanel(doc_);
   controlPanel_ = new ControlPanel(doc_);
   resultsPanel_ = new ResultsPanel();
+  cuttingPanel_ = new CuttingPanel(doc_);
   docks_[0] = makeDock(this, "Path", "dock-path", pathPanel_);
   docks_[1] = makeDock(this, "Machine", "dock-machine", machinePanel_);
   docks_[2] = makeDock(this, "Control", "dock-control", controlPanel_);
   docks_[3] = makeDock(this, "Results", "dock-results", resultsPanel_);
+  docks_[4] = makeDock(this, "Cutting", "dock-cutting", cuttingPanel_);
   addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
   tabifyDockWidget(docks_[0], docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);
+  tabifyDockWidget(docks_[2], docks_[4]);
   addDockWidget(Qt::RightDockWidgetArea, docks_[3]);
   docks_[0]->raise();
   resizeDocks({docks_[0], docks_[3]}, {400, 400}, Qt::Horizontal);
@@ -133,7 +137,7 @@ void MainWindow::train(int passes) {
 }
 
 bool MainWindow::raiseDock(const QString& name) {
-  const QStringList names = {"path", "machine", "control", "results"};
+  const QStringList names = {"path", "machine", "control", "results", "cutting"};
   const int i = names.indexOf(name.toLower());
   if (i < 0) return false;
   docks_[i]->show();
@@ -145,6 +149,7 @@ void MainWindow::onDocumentChanged() {
   pathPanel_->sync();
   machinePanel_->sync();
   controlPanel_->sync();
+  cuttingPanel_->sync();
   runner_->submit(doc_->scenario(), doc_->pathHint());
 }
 

@@ -17,6 +17,7 @@ namespace cl::gui {
 
 class CentralViews;
 class ControlPanel;
+class CuttingPanel;
 class DrawModel;
 class DrawTool;
 class MachinePanel;
@@ -48,7 +49,7 @@ class MainWindow : public QMainWindow {
   // Runs `passes` passes of the current scenario (the Train button) and shows the
   // learning curve.
   void train(int passes);
-  // Raises a dock by name: path, machine, control, results.
+  // Raises a dock by name: path, machine, control, results, cutting.
   bool raiseDock(const QString& name);
 
   ScenarioDocument* document() const { return doc_; }
@@ -58,6 +59,7 @@ class MainWindow : public QMainWindow {
   MachinePanel* machinePanel() const { return machinePanel_; }
   ControlPanel* controlPanel() const { return controlPanel_; }
   ResultsPanel* resultsPanel() const { return resultsPanel_; }
+  CuttingPanel* cuttingPanel() const { return cuttingPanel_; }
   RunStatus* runStatus() const { return status_; }
   DrawModel* drawModel() const { return draw_; }
   DrawTool* drawTool() const { return drawTool_; }
@@ -101,8 +103,9 @@ class MainWindow : public QMainWindow {
   MachinePanel* machinePanel_ = nullptr;
   ControlPanel* controlPanel_ = nullptr;
   ResultsPanel* resultsPanel_ = nullptr;
+  CuttingPanel* cuttingPanel_ = nullptr;
   RunStatus* status_ = nullptr;
-  QDockWidget* docks_[4] = {nullptr, nullptr, nullptr, nullptr};
+  QDockWidget* docks_[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
   QMenu* recentMenu_ = nullptr;
   QTimer progressDelay_;
   QString lastExportDir_;
