@@ -1,1 +1,3 @@
-# resources: scenario presets, data files
+# Scenario presets and data files ship with the program (installed next to it so
+# the GUI's preset menu and the examples' relative file names work after install).
+install(DIRECTORY scenarios data DESTINATION ${CMAKE_INSTALL_DATADIR}/contourlab)

@@ -20,6 +20,7 @@ struct ContourControllerContext {
   double T = 1e-3;
   int naxes = 2;
   const geo::Curve* curve = nullptr;
+  std::string baseDir{};  // the scenario's folder: relative file names (e.g. saved weights) resolve here
 };
 
 class ContourController {

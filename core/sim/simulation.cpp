@@ -140,7 +140,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
   ectx.naxes = naxes;
   ectx.knots = &ref.p;
   ectx.knotU = &ref.u;
-  ContourControllerContext cctx{T, naxes, &path};
+  ContourControllerContext cctx{T, naxes, &path, s.baseDir};
 
   // Samples whose reference is on a rapid move of a G-code path are simulated but
   // left out of the metrics: contour accuracy is a property of feed moves.

@@ -61,23 +61,24 @@ TEST(NeuroSim, LearningCurvesOfTablesTwoAndThreeFall) {
 }
 
 TEST(NeuroSim, TrainedNetKeepsItsAdvantageUnderACuttingForce) {
-  // seed 000 Fig. 8: the net of the 50 circle passes (shipped weights), then the
-  // circle with a cutting force it never saw (2 N against the motion). The preset
-  // waits in data/ until relative weights files resolve against the scenario's
-  // folder (docs/reproduction_seed000.md); here its weights_file is made absolute.
-  std::ifstream in(std::string(CONTOURLAB_SOURCE_DIR) + "/tests/core/neuro/data/seed000_fig8_circle_cutting.json");
+  // seed 000 Fig. 8: the net of the 50 circle passes (shipped weights, named relative
+  // to the preset's folder), then the circle with a cutting force it never saw (2 N
+  // against the motion). Variants are read under the preset's own file name so the
+  // relative weights file resolves as it does from the CLI.
+  const std::string file = std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/papers/seed000_fig8_circle_cutting.json";
+  std::ifstream in(file);
   ASSERT_TRUE(in);
   const Json preset = Json::parse(in);
   auto variant = [&](const Json* controller) {
     Json j = preset;
     if (controller) j["contour"]["controller"] = *controller;
     else j.erase("contour");
-    return test::run(io::readScenarioText(j.dump(), "fig8.json"));
+    return test::run(io::readScenarioText(j.dump(), file));
   };
-  Json learning = preset["contour"]["controller"];
+  const Json learning = preset["contour"]["controller"];
   ASSERT_EQ(learning["weights_file"], "seed000_weights/table3_circle_nn50.json");
-  learning["weights_file"] =
-      std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/papers/seed000_weights/table3_circle_nn50.json";
+  // The preset as shipped runs from any working folder.
+  EXPECT_NO_THROW(test::run(io::readScenarioFile(file)));
   Json frozen = learning;
   frozen["eta"] = 0;
   const SimResult pid = variant(nullptr), nn = variant(&learning), fixed = variant(&frozen);
@@ -88,7 +89,7 @@ TEST(NeuroSim, TrainedNetKeepsItsAdvantageUnderACuttingForce) {
   Json calm = preset;
   calm.erase("disturbance");
   calm["contour"]["controller"] = frozen;
-  EXPECT_LT(test::run(io::readScenarioText(calm.dump(), "calm.json")).metrics.contour.ise, fixed.metrics.contour.ise);
+  EXPECT_LT(test::run(io::readScenarioText(calm.dump(), file)).metrics.contour.ise, fixed.metrics.contour.ise);
 }
 
 TEST(NeuroSim, PaperLearningRateDestabilisesTheFirstPass) {
