@@ -9,6 +9,7 @@
 
 #include <cstdio>
 
+#include "util/memory.h"
 #include "window/app_setup.h"
 #include "window/central_views.h"
 #include "window/main_window.h"
@@ -24,6 +25,7 @@ int usageError(const QString& msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cl::util::keepFreedMemoryForReuse();  // live tuning re-runs with same-sized buffers
   cl::gui::prepareApplication();
   QApplication app(argc, argv);
   cl::gui::setupApplication(app);

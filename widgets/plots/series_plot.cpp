@@ -125,7 +125,7 @@ void ContourErrorPlot::setResult(const RunOutputPtr& out) {
   for (const auto& m : tr.models) peak = std::max(peak, peakOf(m.eps));
   const LengthUnit u = lengthUnitFor(peak);
   std::vector<Series> s;
-  s.push_back({"real (exact distance)", modelColor("real"), scaled(tr.epsRealSigned, u.scale), Qt::SolidLine, 1.8,
+  s.push_back({"real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, u.scale), Qt::SolidLine, 1.8,
                true});
   const std::string& inLoop = out->scenario.estimator;
   if (inLoop != "none" && out->scenario.contourController.type != "none")

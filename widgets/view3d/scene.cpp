@@ -445,8 +445,12 @@ void Scene::prepareRender() {
   d_->camera->GetDirectionOfProjection(dir);
   for (auto& v : d_->views) {
     // (Labels too: the 2-D mode draws them even for a hidden axis.)
+    // A flat (2-D) path has a box only a sliver high: its Z ticks would pile up on
+    // one corner, so the Z axis is hidden as if seen end-on.
+    const double wide = std::max(b[1] - b[0], b[3] - b[2]);
+    const bool flat = b[5] - b[4] < 0.05 * wide;
     const bool sx = std::abs(dir[0]) < 0.97, sy = std::abs(dir[1]) < 0.97,
-               sz = std::abs(dir[2]) < 0.97;
+               sz = std::abs(dir[2]) < 0.97 && !flat;
     v->axes->SetXAxisVisibility(sx);
     v->axes->SetYAxisVisibility(sy);
     v->axes->SetZAxisVisibility(sz);
