@@ -9,7 +9,12 @@ contourlab_install_packages
 contourlab_build
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 SCENARIO="$ROOT/resources/scenarios/default.json"
-if [ -x "$BUILD_DIR/app/gui/contourlab" ]; then
+have_display() { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ] || [ "${QT_QPA_PLATFORM:-}" = offscreen ]; }
+if [ -x "$BUILD_DIR/app/gui/contourlab" ] && ! have_display; then
+  echo "run.sh: no display (DISPLAY/WAYLAND_DISPLAY unset): running the scenario with contourlab-cli instead;" >&2
+  echo "        for the GUI without a screen: xvfb-run -a $BUILD_DIR/app/gui/contourlab SCENARIO --screenshot shot.png" >&2
+fi
+if [ -x "$BUILD_DIR/app/gui/contourlab" ] && have_display; then
   if [ $# -gt 0 ]; then exec "$BUILD_DIR/app/gui/contourlab" "$@"; fi
   exec "$BUILD_DIR/app/gui/contourlab" "$SCENARIO"
 fi
