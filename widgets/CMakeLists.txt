@@ -31,8 +31,10 @@ add_library(contourlab_widgets STATIC
   plots/series_plot.h plots/series_plot.cpp plots/learning_plot.h plots/learning_plot.cpp
   export/result_export.h export/result_export.cpp
   export/image_export_dialog.h export/image_export_dialog.cpp
+  export/report_pdf.h export/report_pdf.cpp
   window/central_views.h window/central_views.cpp
   window/main_window.h window/main_window.cpp window/main_window_files.cpp
+  window/main_window_report.cpp
   window/presets.h window/presets.cpp window/session_store.h window/session_store.cpp
   window/run_status.h window/run_status.cpp window/screenshot.h window/screenshot.cpp
   window/app_setup.h window/app_setup.cpp

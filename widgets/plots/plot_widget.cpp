@@ -213,6 +213,20 @@ QImage PlotWidget::renderImage(const QSize& size) {
   return img;
 }
 
+void PlotWidget::paintOn(QCPPainter* painter, const QSize& size) {
+  const QSize old = plot_->size();
+  plot_->resize(size);
+  replotNow();
+  // As QCustomPlot's own PDF export: no pixmap caching, and hairlines become real
+  // widths so they scale with the page instead of printing one device dot wide.
+  painter->setMode(QCPPainter::pmVectorized);
+  painter->setMode(QCPPainter::pmNoCaching);
+  painter->setMode(QCPPainter::pmNonCosmetic);
+  plot_->toPainter(painter, size.width(), size.height());
+  plot_->resize(old);
+  replotNow();
+}
+
 bool PlotWidget::exportTo(const QString& file, const ImageExport& opt, QString* error) {
   auto fail = [&](const QString& why) {
     if (error) *error = why;

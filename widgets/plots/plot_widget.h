@@ -17,6 +17,7 @@
 #include <functional>
 
 class QCustomPlot;
+class QCPPainter;
 class QCPItemStraightLine;
 class QCPItemText;
 
@@ -44,6 +45,9 @@ class PlotWidget : public QWidget {
   bool exportTo(const QString& file, const ImageExport& opt, QString* error = nullptr);
   // The plot drawn at the given size (tests, thumbnails).
   QImage renderImage(const QSize& size);
+  // Draws the plot laid out at `size` pixels with its top left at the painter's
+  // origin, as vector graphics (the PDF report); the widget keeps its own size.
+  void paintOn(QCPPainter* painter, const QSize& size);
 
   // Schedules a rebuild and replot on the throttle timer.
   void requestReplot();

@@ -49,6 +49,7 @@ class CentralViews : public QWidget {
   XyPlot* xy() const { return xy_; }
   PolarPlot* polar() const { return polar_; }
   ContourErrorPlot* contour() const { return contour_; }
+  TrackingPlot* tracking() const { return tracking_; }
   LearningPlot* learning() const { return learning_; }
   QTabWidget* tabs() const { return tabs_; }
   // Whether the 3-D view was built in (CONTOURLAB_BUILD_VTK).

@@ -44,6 +44,8 @@ class MainWindow : public QMainWindow {
   // A dropped or opened file: scenarios (.json) open, path files become the path.
   bool openAnyFile(const QString& file, QString* error = nullptr);
   bool saveScenario(const QString& file, QString* error = nullptr);
+  // Writes the PDF report of the shown result (export/report_pdf.h).
+  bool exportReport(const QString& file, QString* error = nullptr);
   // The last session's scenario (unsaved edits included), else the default preset.
   void restoreLastSession();
   // Runs `passes` passes of the current scenario (the Train button) and shows the
@@ -89,6 +91,7 @@ class MainWindow : public QMainWindow {
   void actExportPlots();
   void actExportTrace();
   void actExportMetrics();
+  void actExportReport();
   void actAbout();
   QString suggestedName(const QString& ext) const;
 

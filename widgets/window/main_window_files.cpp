@@ -95,6 +95,7 @@ void MainWindow::buildFileMenu() {
   file->addAction("&Export plots…", QKeySequence("Ctrl+E"), this, &MainWindow::actExportPlots);
   file->addAction("Export &trace (CSV)…", this, &MainWindow::actExportTrace);
   file->addAction("Export &metrics (JSON / CSV / Markdown)…", this, &MainWindow::actExportMetrics);
+  file->addAction("Export &report (PDF)…", QKeySequence("Ctrl+Shift+R"), this, &MainWindow::actExportReport);
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 }
