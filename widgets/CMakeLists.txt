@@ -32,6 +32,7 @@ add_library(contourlab_widgets STATIC
   export/result_export.h export/result_export.cpp
   export/image_export_dialog.h export/image_export_dialog.cpp
   export/report_pdf.h export/report_pdf.cpp
+  compare/compare_study.h compare/compare_study.cpp compare/compare_dialog.h compare/compare_dialog.cpp
   window/central_views.h window/central_views.cpp
   window/main_window.h window/main_window.cpp window/main_window_files.cpp
   window/main_window_report.cpp

@@ -16,6 +16,7 @@ class QMenu;
 namespace cl::gui {
 
 class CentralViews;
+class CompareDialog;
 class ControlPanel;
 class CuttingPanel;
 class DrawModel;
@@ -46,6 +47,8 @@ class MainWindow : public QMainWindow {
   bool saveScenario(const QString& file, QString* error = nullptr);
   // Writes the PDF report of the shown result (export/report_pdf.h).
   bool exportReport(const QString& file, QString* error = nullptr);
+  // Tools > Compare…: shows the comparison dialog on the current scenario.
+  CompareDialog* showCompare();
   // The last session's scenario (unsaved edits included), else the default preset.
   void restoreLastSession();
   // Runs `passes` passes of the current scenario (the Train button) and shows the
@@ -110,6 +113,7 @@ class MainWindow : public QMainWindow {
   RunStatus* status_ = nullptr;
   QDockWidget* docks_[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
   QMenu* recentMenu_ = nullptr;
+  CompareDialog* compare_ = nullptr;
   QTimer progressDelay_;
   QString lastExportDir_;
 };

@@ -60,6 +60,10 @@ void MainWindow::buildMenus() {
   view->addSeparator();
   for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
 
+  QMenu* tools = menuBar()->addMenu("&Tools");
+  tools->addAction("&Compare estimators and controllers…", QKeySequence("Ctrl+Shift+C"), this,
+                   [this]() { showCompare(); });
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&About ContourLab", this, &MainWindow::actAbout);
   help->addAction("About &Qt", qApp, &QApplication::aboutQt);

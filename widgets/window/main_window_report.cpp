@@ -1,7 +1,9 @@
-// MainWindow: the PDF report of the shown result.
+// MainWindow: the PDF report of the shown result, and the comparison dialog.
 #include <QFileDialog>
 #include <QFileInfo>
 
+#include "compare/compare_dialog.h"
+#include "document/scenario_document.h"
 #include "export/report_pdf.h"
 #include "runner/sim_runner.h"
 #include "window/central_views.h"
@@ -28,6 +30,20 @@ void MainWindow::actExportReport() {
   QString err;
   if (exportReport(file, &err)) status_->showMessage("Exported the report " + file);
   else status_->showError(err);
+}
+
+CompareDialog* MainWindow::showCompare() {
+  // The scenario of the shown result (it ran, so its path is built), else the
+  // document's, whose path the comparison builds.
+  const RunOutputPtr out = runner_->latest();
+  Scenario base = out ? out->scenario : doc_->scenario();
+  std::shared_ptr<const geo::Curve> path = out ? out->path : nullptr;
+  if (!compare_) compare_ = new CompareDialog(std::move(base), std::move(path), this);
+  else if (!compare_->busy()) compare_->setBase(std::move(base), std::move(path));
+  compare_->show();
+  compare_->raise();
+  compare_->activateWindow();
+  return compare_;
 }
 
 }  // namespace cl::gui
