@@ -3,6 +3,9 @@
 // show beside ours.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <QFile>
 #include <QTableWidget>
 
@@ -131,4 +134,34 @@ TEST(Window, SessionStoreRemembersRecentFilesAndTheLastScenario) {
   EXPECT_EQ(s.last().baseDir, "/tmp");
   SessionStore off(false);
   EXPECT_TRUE(off.recentFiles().isEmpty());
+}
+
+// A plot on a hidden tab gets no resize event, so exporting it at another aspect
+// must still lay it out at the asked size: the polar trace keeps its shape (equal
+// scales) whether the picture is tall or wide.
+TEST(Window, HiddenPolarPlotKeepsEqualScalesInExports) {
+  MainWindow w(WindowOptions{false});
+  w.show();
+  ASSERT_TRUE(w.openScenario(QString(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/default.json"));
+  ASSERT_TRUE(test::waitUntil([&] { return w.runner()->latest() && !w.runner()->busy(); }));
+  ASSERT_TRUE(w.views()->setView("xy"));
+  ASSERT_TRUE(w.views()->polar()->data().has_value());
+  auto redBoxAspect = [&](const QSize& size) {
+    const QImage img = w.views()->polar()->renderImage(size).convertToFormat(QImage::Format_RGB32);
+    int x0 = img.width(), x1 = -1, y0 = img.height(), y1 = -1;
+    // Only inside the inscribed disk: the legend's red sample sits in a corner.
+    const double cx = img.width() / 2.0, cy = img.height() / 2.0, r = std::min(cx, cy);
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        if (std::hypot(x - cx, y - cy) > r) continue;
+        const QColor c = img.pixelColor(x, y);
+        if (c.red() > 150 && c.green() < 90 && c.blue() < 90) {
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+      }
+    EXPECT_GT(x1 - x0, 50) << size.width() << "x" << size.height();
+    return double(x1 - x0) / std::max(1, y1 - y0);
+  };
+  const double tall = redBoxAspect(QSize(600, 1000)), wide = redBoxAspect(QSize(1000, 600));
+  EXPECT_NEAR(tall / wide, 1.0, 0.03) << "tall " << tall << " wide " << wide;
 }

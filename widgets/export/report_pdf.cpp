@@ -264,7 +264,7 @@ Report runReport(const RunOutput& out, CentralViews& views) {
   r.figures.push_back({views.contour(), "Contour error against time: the real error and every compared estimate."});
   if (views.polar()->data())
     r.figures.push_back({views.polar(), "Polar (ballbar) view: radial deviation from the nominal circle against the "
-                                        "angle, magnified, with the ISO 230-4 style figures.", 0.8});
+                                        "angle, magnified, with the ISO 230-4 style figures.", 1.35});  // taller than wide: the figures box sits above the disk
   r.figures.push_back({views.tracking(), "Tracking error of each axis against time."});
   if (out.result.metrics.iterations.size() > 1)
     r.figures.push_back({views.learning(), "Learning curve: peak and ISE of the contour error after each pass."});

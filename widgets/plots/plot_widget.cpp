@@ -205,25 +205,30 @@ void PlotWidget::doReplot() {
 
 QImage PlotWidget::renderImage(const QSize& size) {
   const QSize old = plot_->size();
-  plot_->resize(size);
-  replotNow();
+  layOutAt(size);
   QImage img = plot_->toPixmap(size.width(), size.height()).toImage();
-  plot_->resize(old);
-  replotNow();
+  layOutAt(old);
   return img;
 }
 
 void PlotWidget::paintOn(QCPPainter* painter, const QSize& size) {
   const QSize old = plot_->size();
-  plot_->resize(size);
-  replotNow();
+  layOutAt(size);
   // As QCustomPlot's own PDF export: no pixmap caching, and hairlines become real
   // widths so they scale with the page instead of printing one device dot wide.
   painter->setMode(QCPPainter::pmVectorized);
   painter->setMode(QCPPainter::pmNoCaching);
   painter->setMode(QCPPainter::pmNonCosmetic);
   plot_->toPainter(painter, size.width(), size.height());
-  plot_->resize(old);
+  layOutAt(old);
+}
+
+// A hidden widget gets its resize event only when shown, and QCustomPlot takes its
+// viewport from that event: set the viewport too, so a plot on a hidden tab is laid
+// out (and an equal-aspect plot keeps its circles round) at the size asked for.
+void PlotWidget::layOutAt(const QSize& size) {
+  plot_->resize(size);
+  plot_->setViewport(QRect(QPoint(0, 0), size));
   replotNow();
 }
 
@@ -237,8 +242,7 @@ bool PlotWidget::exportTo(const QString& file, const ImageExport& opt, QString* 
   if (opt.dpi < 24 || opt.dpi > 2400) return fail(QString("%1 dpi is outside 24 ... 2400").arg(opt.dpi));
   // Lay the plot out at the export size so ticks and thinning match the file.
   const QSize old = plot_->size();
-  plot_->resize(opt.width, opt.height);
-  replotNow();
+  layOutAt(QSize(opt.width, opt.height));
   bool ok = false;
   switch (opt.format) {
     case ImageFormat::Png:
@@ -265,8 +269,7 @@ bool PlotWidget::exportTo(const QString& file, const ImageExport& opt, QString* 
       break;
     }
   }
-  plot_->resize(old);
-  replotNow();
+  layOutAt(old);
   return ok ? true : fail("could not write " + file);
 }
 

@@ -89,6 +89,7 @@ class PlotWidget : public QWidget {
   // Returns pixels per unit; remembers the axis rect size for needsSecondPass().
   double applyEqualAspect(bool fit, double x0, double x1, double y0, double y1);
   bool axisRectChanged() const;
+  void layOutAt(const QSize& size);
 
   QCustomPlot* plot_ = nullptr;
 
