@@ -5,6 +5,7 @@
 #include <set>
 
 #include "study/study.h"
+#include "util/format.h"
 
 namespace cl::study {
 
@@ -12,12 +13,7 @@ std::string caseController(const StudySpec& spec, const StudyCase& c) { return s
 
 namespace {
 
-std::string num(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
+std::string num(double v, int digits) { return formatSignificant(v, digits); }
 
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -24,10 +24,7 @@ using namespace cl::gui;
 
 namespace {
 
-QByteArray readAll(const QString& f) {
-  QFile file(f);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
+using test::readAll;
 
 int distinctColours(const QImage& img) {
   QSet<QRgb> c;

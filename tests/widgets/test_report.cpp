@@ -15,10 +15,7 @@ using namespace cl::gui;
 
 namespace {
 
-QByteArray readAll(const QString& f) {
-  QFile file(f);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
+using test::readAll;
 
 // Page objects ("/Type /Page", not "/Type /Pages").
 int pageCount(const QByteArray& pdf) {

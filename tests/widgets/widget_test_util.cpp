@@ -1,6 +1,7 @@
 #include "widget_test_util.h"
 
 #include <QDeadlineTimer>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -18,6 +19,11 @@ io::LoadedScenario scenarioFromText(const std::string& json) {
 io::LoadedScenario defaultScenario() { return io::readScenarioFile(sourceFile("resources/scenarios/default.json")); }
 
 bool waitUntil(const std::function<bool()>& pred, int timeoutMs) { return QTest::qWaitFor(pred, timeoutMs); }
+
+QByteArray readAll(const QString& file) {
+  QFile f(file);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
 
 QString tempDir() {
   static std::vector<std::unique_ptr<QTemporaryDir>> dirs;

@@ -1,6 +1,7 @@
 // Helpers shared by the widget tests.
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 
 #include <functional>
@@ -18,6 +19,8 @@ io::LoadedScenario scenarioFromText(const std::string& json);
 io::LoadedScenario defaultScenario();
 // Processes events until pred() holds or the timeout passes; returns pred().
 bool waitUntil(const std::function<bool()>& pred, int timeoutMs = 20000);
+// The whole file; empty when it cannot be read.
+QByteArray readAll(const QString& file);
 // A fresh temporary folder, removed at exit.
 QString tempDir();
 

@@ -1,4 +1,5 @@
 #include "export/result_export.h"
+#include "util/format.h"
 
 #include <QFileInfo>
 #include <QSaveFile>
@@ -14,12 +15,7 @@ namespace cl::gui {
 
 namespace {
 
-std::string g(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
+std::string g(double v, int digits) { return formatSignificant(v, digits); }
 
 double valueAt(const Json& m, const std::string& key) {
   const Json* v = io::metricAt(m, key);
