@@ -1,6 +1,6 @@
 // contourlab: the desktop application (SPEC section 9).
 //   contourlab [SCENARIO.json] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
-//              [--dock path|machine|control|results|cutting] [--size WxH]
+//              [--dock path|machine|control|results|cutting] [--size WxH] [--magnify M]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
                                 "name");
   const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results or cutting.", "name");
   const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
-  cli.addOptions({shot, view, dock, size});
+  const QCommandLineOption magnify("magnify", "Contour-error magnification of the XY view, 1 ... 10000.", "M");
+  cli.addOptions({shot, view, dock, size, magnify});
   cli.process(app);
 
   const QStringList args = cli.positionalArguments();
@@ -57,6 +58,12 @@ int main(int argc, char** argv) {
                       cl::gui::CentralViews::viewNames().join(", ") + ")");
   if (cli.isSet(dock) && !w.raiseDock(cli.value(dock)))
     return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control, results or cutting)");
+  if (cli.isSet(magnify)) {
+    bool ok = false;
+    const double m = cli.value(magnify).toDouble(&ok);
+    if (!ok || !(m >= 1 && m <= 10000)) return usageError("--magnify needs a number from 1 to 10000");
+    w.views()->setMagnification(m);
+  }
   if (cli.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(cli.value(size));
     if (!m.hasMatch()) return usageError("--size needs WIDTHxHEIGHT, e.g. 1600x1000");
