@@ -24,9 +24,12 @@ double tangentTurnDeg(const geo::Curve& c, double u) {
 }
 
 double maxCurvature(const geo::Curve& c, double ua, double ub) {
-  // Straight pieces (lines, polyline segments: zero curvature at both ends and the
-  // middle) are the bulk of long programs; they need no dense sampling.
-  if (c.curvature(ua) == 0 && c.curvature(ub) == 0 && c.curvature(0.5 * (ua + ub)) == 0) return 0;
+  // Straight pieces (lines, polyline segments) are the bulk of long programs; they
+  // need no dense sampling. A piece is straight when its arc length equals its chord
+  // (any bend makes the arc longer), which unlike zero curvature at a few sample
+  // points cannot mistake an S-shaped spline with straight ends for a line.
+  const double arc = c.lengthAt(ub) - c.lengthAt(ua);
+  if (arc - (c.point(ub) - c.point(ua)).norm() <= 1e-12 * arc) return 0;
   double k = 0;
   const int n = 64;  // samples per piece; the cap below keeps a 5 % margin for what they miss
   for (int i = 0; i <= n; ++i) k = std::max(k, c.curvature(ua + (ub - ua) * i / n));
