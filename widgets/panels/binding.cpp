@@ -1,10 +1,24 @@
 #include "panels/binding.h"
 
+#include <QGroupBox>
+#include <QVBoxLayout>
+
 #include "document/scenario_document.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
 
 namespace cl::gui {
+
+ParamForm* addBoundForm(QBoxLayout* layout, QWidget* parent, const QString& title, const ModelDesc& desc,
+                        ScenarioDocument* doc, const Target& t) {
+  auto* box = new QGroupBox(title, parent);
+  auto* bl = new QVBoxLayout(box);
+  auto* form = new ParamForm(desc, box);
+  bl->addWidget(form);
+  layout->addWidget(box);
+  bindForm(form, doc, t);
+  return form;
+}
 
 void bindForm(ParamForm* form, ScenarioDocument* doc, const Target& t) {
   QObject::connect(form, &ParamForm::numberEdited, doc,

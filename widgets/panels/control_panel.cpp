@@ -103,12 +103,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     doc_->setCompareEstimators(chosen);
   });
 
-  auto* simBox = new QGroupBox("Run", this);
-  auto* sl = new QVBoxLayout(simBox);
-  sim_ = new ParamForm(simulationDesc(), simBox);
-  sl->addWidget(sim_);
-  lay->addWidget(simBox);
-  bindForm(sim_, doc_, Target{Block::Simulation, 0});
+  sim_ = addBoundForm(lay, this, "Run", simulationDesc(), doc_, Target{Block::Simulation, 0});
   lay->addStretch(1);
 }
 

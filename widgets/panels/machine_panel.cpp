@@ -46,12 +46,7 @@ MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     imperfections_.push_back(imp);
   }
 
-  auto* distBox = new QGroupBox("Disturbance", this);
-  auto* dl = new QVBoxLayout(distBox);
-  disturbance_ = new ParamForm(disturbanceDesc(), distBox);
-  dl->addWidget(disturbance_);
-  lay->addWidget(distBox);
-  bindForm(disturbance_, doc_, Target{Block::Disturbance, 0});
+  disturbance_ = addBoundForm(lay, this, "Disturbance", disturbanceDesc(), doc_, Target{Block::Disturbance, 0});
   lay->addStretch(1);
 }
 

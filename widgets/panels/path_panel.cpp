@@ -118,12 +118,7 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
                              .arg(draw_->complete() ? QString() : QString(": add at least 2")));
   });
 
-  auto* feedBox = new QGroupBox("Feed", this);
-  auto* fl = new QVBoxLayout(feedBox);
-  feed_ = new ParamForm(feedDesc(), feedBox);
-  fl->addWidget(feed_);
-  lay->addWidget(feedBox);
-  bindForm(feed_, doc_, Target{Block::Feed, 0});
+  feed_ = addBoundForm(lay, this, "Feed", feedDesc(), doc_, Target{Block::Feed, 0});
   lay->addStretch(1);
 }
 
