@@ -62,6 +62,14 @@ static std::string num(double v) {
   return s.str();
 }
 
+// "a, b or c".
+static std::string choiceList(const ParamDesc& p) {
+  std::string list;
+  for (std::size_t i = 0; i < p.choices.size(); ++i)
+    list += (i ? (i + 1 == p.choices.size() ? " or " : ", ") : "") + p.choices[i];
+  return list;
+}
+
 std::string ParamDesc::rangeText() const {
   bool lo = std::isfinite(min), hi = std::isfinite(max);
   if (!lo && !hi) return {};
@@ -179,12 +187,7 @@ ParamValues readParams(const JsonNode& node, const ModelDesc& desc,
         std::string s = v.string();
         bool ok = false;
         for (const auto& c : p.choices) ok = ok || c == s;
-        if (!ok) {
-          std::string list;
-          for (std::size_t i = 0; i < p.choices.size(); ++i)
-            list += (i ? (i + 1 == p.choices.size() ? " or " : ", ") : "") + p.choices[i];
-          v.fail(v.name() + " = \"" + s + "\" is not one of " + list);
-        }
+        if (!ok) v.fail(v.name() + " = \"" + s + "\" is not one of " + choiceList(p));
         out.setText(p.key, s);
         break;
       }
@@ -196,17 +199,31 @@ ParamValues readParams(const JsonNode& node, const ModelDesc& desc,
   return out;
 }
 
-void checkParams(const ParamValues& values, const ModelDesc& desc, const std::string& where) {
+std::optional<ParamProblem> findParamProblem(const ParamValues& values, const ModelDesc& desc,
+                                             const std::string& where) {
+  auto path = [&](const std::string& k) { return where.empty() ? k : where + "." + k; };
+  auto unknown = [&](const std::string& k) {
+    return ParamProblem{path(k), (where.empty() ? std::string("scenario") : where) + ": unknown parameter '" + k + "'"};
+  };
   for (const auto& [k, x] : values.numbers()) {
     const ParamDesc* p = desc.find(k);
-    if (!p) throw InputError({}, where + ": unknown parameter '" + k + "'");
-    if (!p->inRange(x))
-      throw InputError({}, where + "." + k + " = " + num(x) + " is out of range: needs " + p->rangeText());
+    if (!p) return unknown(k);
+    if (!p->inRange(x)) return ParamProblem{path(k), path(k) + " = " + num(x) + " is out of range: needs " + p->rangeText()};
   }
   for (const auto& [k, s] : values.texts()) {
     const ParamDesc* p = desc.find(k);
-    if (!p) throw InputError({}, where + ": unknown parameter '" + k + "'");
+    if (!p) return unknown(k);
+    if (p->kind == ParamKind::Choice) {
+      bool ok = false;
+      for (const auto& c : p->choices) ok = ok || c == s;
+      if (!ok) return ParamProblem{path(k), path(k) + " = \"" + s + "\" is not one of " + choiceList(*p)};
+    }
   }
+  return std::nullopt;
+}
+
+void checkParams(const ParamValues& values, const ModelDesc& desc, const std::string& where) {
+  if (auto p = findParamProblem(values, desc, where)) throw InputError({}, p->message);
 }
 
 Json writeParams(const ModelConfig& cfg, const ModelDesc& desc) {
@@ -224,6 +241,19 @@ Json writeParams(const ModelConfig& cfg, const ModelDesc& desc) {
   }
   return j;
 }
+
+namespace detail {
+
+void paramBindingMismatch(const ModelDesc& desc, const ParamDesc& p, const char* structName) {
+  throw std::logic_error(desc.family + " '" + desc.type + "': parameter '" + p.key +
+                         "' is bound to another struct than " + structName);
+}
+
+void badChoice(const ParamDesc& p, const std::string& value) {
+  throw InputError({}, p.key + " = \"" + value + "\" is not one of " + choiceList(p));
+}
+
+}  // namespace detail
 
 const ModelDesc* findModel(const std::vector<const ModelDesc*>& table, std::string_view type) {
   for (const ModelDesc* d : table)
