@@ -37,7 +37,6 @@ class CircleEstimator final : public EstimatorBase<CircleEstimator> {
   static std::unique_ptr<ContourEstimator> make(const ParamValues& v);
 
   std::string_view name() const override { return "circle"; }
-  bool supports3D() const override { return false; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s) const;
 

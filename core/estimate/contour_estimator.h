@@ -70,7 +70,8 @@ class ContourEstimator {
  public:
   virtual ~ContourEstimator() = default;
   virtual std::string_view name() const = 0;
-  virtual bool supports3D() const = 0;
+  // Whether the model handles 3-D paths: what its row in estimatorTable() says.
+  virtual bool supports3D() const;
   virtual void reset(const EstimatorContext& ctx) = 0;
   virtual ContourEstimate update(const SampleState& s) = 0;
   // Evaluates a finished run in one call (after reset()); eps.size() == trace.n.
@@ -99,13 +100,19 @@ class EstimatorBase : public ContourEstimator {
 };
 
 using EstimatorFactory = std::unique_ptr<ContourEstimator> (*)(const ParamValues&);
+// One row of the registry: an estimator is its own .h/.cpp plus this row.
 struct EstimatorEntry {
   const ModelDesc* desc;
   EstimatorFactory make;
+  bool supports3D = false;  // handles 3-D paths (else 2-D only, XY)
 };
 // The one table of estimators: tangent, circle, velocity, vector_estimate,
 // knot_point, parametric.
 const std::vector<EstimatorEntry>& estimatorTable();
+// The row of `name`, or nullptr.
+const EstimatorEntry* findEstimator(std::string_view name);
+// "tangent, vector_estimate, knot_point or parametric": the 3-D capable ones, for messages.
+std::string estimators3DList();
 std::vector<const ModelDesc*> estimatorDescs();
 std::unique_ptr<ContourEstimator> makeEstimator(const ModelConfig& cfg);
 

@@ -36,7 +36,6 @@ class KnotPointEstimator final : public EstimatorBase<KnotPointEstimator> {
   static std::unique_ptr<ContourEstimator> make(const ParamValues& v);
 
   std::string_view name() const override { return "knot_point"; }
-  bool supports3D() const override { return true; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s);
 

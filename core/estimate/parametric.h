@@ -39,7 +39,6 @@ class ParametricEstimator final : public EstimatorBase<ParametricEstimator> {
   static std::unique_ptr<ContourEstimator> make(const ParamValues& v);
 
   std::string_view name() const override { return "parametric"; }
-  bool supports3D() const override { return true; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s);
 

@@ -22,14 +22,33 @@ std::unique_ptr<ContourEstimator> makePlain(const ParamValues&) {
 
 const std::vector<EstimatorEntry>& estimatorTable() {
   static const std::vector<EstimatorEntry> table = {
-      {&tangentEstimatorDesc(), &makePlain<TangentEstimator>},
-      {&circleEstimatorDesc(), &CircleEstimator::make},
-      {&velocityEstimatorDesc(), &makePlain<VelocityEstimator>},
-      {&vectorEstimatorDesc(), &makePlain<VectorEstimator>},
-      {&knotPointEstimatorDesc(), &KnotPointEstimator::make},
-      {&parametricEstimatorDesc(), &ParametricEstimator::make},
+      // description               factory                             3-D
+      {&tangentEstimatorDesc(), &makePlain<TangentEstimator>, true},
+      {&circleEstimatorDesc(), &CircleEstimator::make, false},
+      {&velocityEstimatorDesc(), &makePlain<VelocityEstimator>, false},
+      {&vectorEstimatorDesc(), &makePlain<VectorEstimator>, true},
+      {&knotPointEstimatorDesc(), &KnotPointEstimator::make, true},
+      {&parametricEstimatorDesc(), &ParametricEstimator::make, true},
   };
   return table;
+}
+
+const EstimatorEntry* findEstimator(std::string_view name) {
+  for (const auto& e : estimatorTable())
+    if (e.desc->type == name) return &e;
+  return nullptr;
+}
+
+std::string estimators3DList() {
+  std::vector<const ModelDesc*> three;
+  for (const auto& e : estimatorTable())
+    if (e.supports3D) three.push_back(e.desc);
+  return listTypes(three);
+}
+
+bool ContourEstimator::supports3D() const {
+  const EstimatorEntry* e = findEstimator(name());
+  return e && e->supports3D;
 }
 
 std::vector<const ModelDesc*> estimatorDescs() {

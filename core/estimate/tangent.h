@@ -19,7 +19,6 @@ const ModelDesc& tangentEstimatorDesc();
 class TangentEstimator final : public EstimatorBase<TangentEstimator> {
  public:
   std::string_view name() const override { return "tangent"; }
-  bool supports3D() const override { return true; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s) const;
 

@@ -24,7 +24,6 @@ const ModelDesc& vectorEstimatorDesc();
 class VectorEstimator final : public EstimatorBase<VectorEstimator> {
  public:
   std::string_view name() const override { return "vector_estimate"; }
-  bool supports3D() const override { return true; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s) const;
 

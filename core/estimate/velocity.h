@@ -28,7 +28,6 @@ const ModelDesc& velocityEstimatorDesc();
 class VelocityEstimator final : public EstimatorBase<VelocityEstimator> {
  public:
   std::string_view name() const override { return "velocity"; }
-  bool supports3D() const override { return false; }
   void reset(const EstimatorContext& ctx) override;
   ContourEstimate estimate(const SampleState& s) const;
 
