@@ -12,7 +12,7 @@ const ModelDesc& cccDesc() {
             "gains K_r (seed 001 section V, Fig. 8, Table 1).";
     m.params = contour::cccGainParams("Cross-coupling gain G of seed 001 Fig. 8 (Fig. 11 sweeps it; 0 = axis "
                                       "controllers only).");
-    m.params.push_back(contour::injectParam("error", "Default error: seed 001 Fig. 8 feeds the correction "
+    m.params.push_back(contour::injectParam<contour::CccParams>(Inject::Error, "Default error: seed 001 Fig. 8 feeds the correction "
                                                      "into the axis controllers."));
     return m;
   }();
@@ -24,10 +24,13 @@ std::unique_ptr<ContourController> makeCcc(const ParamValues& v) {
 }
 
 CrossCoupledController::CrossCoupledController(const ParamValues& v)
-    : InjectingController(contour::injectFrom(v)), values_(v), pid_(contour::pidFrom(v, 1e-3)) {}
+    : CrossCoupledController(paramsFrom<contour::CccParams>(cccDesc(), v)) {}
+
+CrossCoupledController::CrossCoupledController(const contour::CccParams& p)
+    : InjectingController(p.inject), params_(p), pid_(contour::pidFrom(p, 1e-3)) {}
 
 void CrossCoupledController::reset(const ContourControllerContext& ctx, bool) {
-  pid_ = contour::pidFrom(values_, ctx.T);
+  pid_ = contour::pidFrom(params_, ctx.T);
 }
 
 Vec3 CrossCoupledController::correction(const SampleState&, const ContourEstimate& e) {

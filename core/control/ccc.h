@@ -18,6 +18,8 @@ std::unique_ptr<ContourController> makeCcc(const ParamValues& v);
 
 class CrossCoupledController final : public InjectingController {
  public:
+  explicit CrossCoupledController(const contour::CccParams& p);
+  // From values, missing keys taking the defaults of cccDesc().
   explicit CrossCoupledController(const ParamValues& v);
   std::string_view type() const override { return "ccc"; }
   void reset(const ContourControllerContext& ctx, bool keepLearned) override;
@@ -26,7 +28,7 @@ class CrossCoupledController final : public InjectingController {
   Vec3 correction(const SampleState& s, const ContourEstimate& e) override;
 
  private:
-  ParamValues values_;
+  contour::CccParams params_;
   ContourPid pid_;
 };
 

@@ -13,13 +13,13 @@ const ModelDesc& cecDesc() {
     m.doc = "PID on the contour error and a distributor along the contour-error vector, 2 or 3 axes "
             "(seed 002 Fig. 2). Use with the parametric estimator.";
     m.params = {
-        ParamDesc::real("kp", "Proportional gain K_cp", "", 7.0, 0, 1e4, "seed 002 section 3: 7.").log().tune(),
-        ParamDesc::real("ki", "Integral gain K_ci", "1/s", 50.0, 0, 1e6, "seed 002 section 3: 50.").log().tune(),
-        ParamDesc::real("kd", "Derivative gain K_cd", "s", 0.5, 0, 1e3, "seed 002 section 3: 0.5.").log().tune(),
-        ParamDesc::boolean("signed", "Signed error", false,
+        ParamDesc::real(&CecParams::kp, "kp", "Proportional gain K_cp", "", 7.0, 0, 1e4, "seed 002 section 3: 7.").log().tune(),
+        ParamDesc::real(&CecParams::ki, "ki", "Integral gain K_ci", "1/s", 50.0, 0, 1e6, "seed 002 section 3: 50.").log().tune(),
+        ParamDesc::real(&CecParams::kd, "kd", "Derivative gain K_cd", "s", 0.5, 0, 1e3, "seed 002 section 3: 0.5.").log().tune(),
+        ParamDesc::boolean(&CecParams::isSigned, "signed", "Signed error", false,
                            "false: PID on the magnitude of the contour-error vector, as in seed 002; true: on "
                            "the signed error, whose integral unwinds when the tool crosses the path."),
-        contour::injectParam("output", "Default output: in seed 002 Fig. 2 the distributor drives the axes "
+        contour::injectParam<CecParams>(Inject::Output, "Default output: in seed 002 Fig. 2 the distributor drives the axes "
                                        "beside the position controllers."),
     };
     return m;
@@ -32,10 +32,12 @@ std::unique_ptr<ContourController> makeCec(const ParamValues& v) {
 }
 
 ContourErrorController::ContourErrorController(const ParamValues& v)
-    : InjectingController(contour::injectFrom(v)), values_(v), signed_(v.get("signed", 0.0) != 0.0) {}
+    : ContourErrorController(paramsFrom<CecParams>(cecDesc(), v)) {}
+
+ContourErrorController::ContourErrorController(const CecParams& p) : InjectingController(p.inject), params_(p) {}
 
 void ContourErrorController::reset(const ContourControllerContext& ctx, bool) {
-  pid_ = ContourPid(values_.get("kp", 7.0), values_.get("ki", 50.0), values_.get("kd", 0.5), ctx.T);
+  pid_ = ContourPid(params_.kp, params_.ki, params_.kd, ctx.T);
 }
 
 Vec3 ContourErrorController::correction(const SampleState&, const ContourEstimate& e) {
@@ -45,7 +47,7 @@ Vec3 ContourErrorController::correction(const SampleState&, const ContourEstimat
   if (vn > 0 && e.eps != 0) d = e.vec / e.eps;
   const double dn = d.norm();
   if (dn > 0) d /= dn;
-  if (signed_) return pid_.update(e.eps) * d;
+  if (params_.isSigned) return pid_.update(e.eps) * d;
   // seed 002 as printed: PID on |vec|, output along vec / |vec|.
   const double out = pid_.update(std::fabs(e.eps));
   return e.eps < 0 ? Vec3(-out * d) : Vec3(out * d);

@@ -23,11 +23,20 @@
 
 namespace cl {
 
+// Filled from cecDesc() (paramsFrom<CecParams>), which holds the defaults.
+struct CecParams {
+  double kp = 0, ki = 0, kd = 0;
+  bool isSigned = false;
+  Inject inject = Inject::Output;
+};
+
 const ModelDesc& cecDesc();
 std::unique_ptr<ContourController> makeCec(const ParamValues& v);
 
 class ContourErrorController final : public InjectingController {
  public:
+  explicit ContourErrorController(const CecParams& p);
+  // From values, missing keys taking the defaults of cecDesc().
   explicit ContourErrorController(const ParamValues& v);
   std::string_view type() const override { return "cec"; }
   void reset(const ContourControllerContext& ctx, bool keepLearned) override;
@@ -36,9 +45,8 @@ class ContourErrorController final : public InjectingController {
   Vec3 correction(const SampleState& s, const ContourEstimate& e) override;
 
  private:
-  ParamValues values_;
+  CecParams params_;
   ContourPid pid_;
-  bool signed_ = false;
 };
 
 }  // namespace cl

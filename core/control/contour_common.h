@@ -72,12 +72,27 @@ class InjectingController : public ContourController {
 
 namespace contour {
 
-// "inject" with the given default ("error" or "output").
-ParamDesc injectParam(const char* def, const char* why);
-Inject injectFrom(const ParamValues& v);
-// gain (G), kp, ki, kd of the cross-coupled controllers: c = G (kp + ki/s + kd s) eps.
+// Parameters of the cross-coupled controllers (CCC, VG-CCC): c = G (kp + ki/s + kd s) eps.
+// Filled from a model's description (paramsFrom<CccParams>), which holds the defaults.
+struct CccParams {
+  double gain = 0, kp = 0, ki = 0, kd = 0;
+  Inject inject = Inject::Error;
+};
+
+// "inject" with the given default, bound to P::inject.
+template <class P>
+ParamDesc injectParam(Inject def, const char* why) {
+  return ParamDesc::choice(&P::inject, "inject", "Correction enters at",
+                           {{"error", Inject::Error}, {"output", Inject::Output}}, def,
+                           std::string("error: added to the axis errors before the axis controllers (mm); "
+                                       "output: added to the axis controller outputs (plant input units). ") +
+                               why);
+}
+// gain (G), kp, ki, kd of the cross-coupled controllers, bound to CccParams.
 std::vector<ParamDesc> cccGainParams(const char* gainDoc);
-ContourPid pidFrom(const ParamValues& v, double T);
+inline ContourPid pidFrom(const CccParams& p, double T) {
+  return ContourPid(p.gain * p.kp, p.gain * p.ki, p.gain * p.kd, T);
+}
 
 }  // namespace contour
 

@@ -8,39 +8,40 @@ namespace cl {
 namespace {
 
 std::vector<ParamDesc> pidParams(bool withD, bool withI) {
+  using G = PidController::Gains;
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<ParamDesc> p = {
-      ParamDesc::real("kp", "Proportional gain", "u/mm", 5.0, 0, 1e4,
+      ParamDesc::real(&G::kp, "kp", "Proportional gain", "u/mm", 5.0, 0, 1e4,
                       "u = kp e; with a type-1 drive the velocity gain is kp K (seed 001 eq 2; "
                       "Table 2 and seed 000 Table 1 use 5).")
           .log()
           .tune(),
   };
   if (withI) {
-    p.push_back(ParamDesc::real("ki", "Integral gain", "u/(mm*s)", 0.0, 0, 1e6,
+    p.push_back(ParamDesc::real(&G::ki, "ki", "Integral gain", "u/(mm*s)", 0.0, 0, 1e6,
                                 "Removes steady errors from constant disturbances and friction "
                                 "(seed 000 Table 1: 20).")
                     .log()
                     .tune());
   }
   if (withD) {
-    p.push_back(ParamDesc::real("kd", "Derivative gain", "u*s/mm", 0.0, 0, 1e3,
+    p.push_back(ParamDesc::real(&G::kd, "kd", "Derivative gain", "u*s/mm", 0.0, 0, 1e3,
                                 "Acts on the error's backward difference (seed 001 Table 2: 0.1; "
                                 "seed 000 Table 1: 0.01).")
                     .log()
                     .tune());
-    p.push_back(ParamDesc::real("derivative_filter_s", "Derivative filter", "s", 0.0, 0, 1,
+    p.push_back(ParamDesc::real(&G::filter, "derivative_filter_s", "Derivative filter", "s", 0.0, 0, 1,
                                 "Time constant of the first-order filter on the D term; 0 = none."));
   }
-  p.push_back(ParamDesc::real("velocity_ff", "Velocity feed-forward", "", 0.0, 0, 2,
+  p.push_back(ParamDesc::real(&G::velocityFf, "velocity_ff", "Velocity feed-forward", "", 0.0, 0, 2,
                               "Weight of the plant's steady input for the reference velocity; "
                               "1 = full.")
                   .tune());
-  p.push_back(ParamDesc::real("accel_ff", "Acceleration feed-forward", "", 0.0, 0, 2,
+  p.push_back(ParamDesc::real(&G::accelFf, "accel_ff", "Acceleration feed-forward", "", 0.0, 0, 2,
                               "Weight of the plant's input for the reference acceleration; 1 = full.")
                   .tune());
   if (withI) {
-    p.push_back(ParamDesc::real("integral_limit", "Integral limit", "u", 1.0, 0, inf,
+    p.push_back(ParamDesc::real(&G::integralLimit, "integral_limit", "Integral limit", "u", 1.0, 0, inf,
                                 "|integral term| limit in output units; absent = the plant's "
                                 "input limit only.")
                     .exclusiveMin()
@@ -78,17 +79,7 @@ const ModelDesc& pidControllerDesc() {
 }
 
 PidController::Gains PidController::fromValues(const ParamValues& values, const ModelDesc& desc) {
-  ParamValues v = defaultValues(desc);
-  for (const auto& [k, x] : values.numbers()) v.set(k, x);
-  Gains g;
-  g.kp = v.get("kp");
-  g.ki = v.get("ki", 0.0);
-  g.kd = v.get("kd", 0.0);
-  g.filter = v.get("derivative_filter_s", 0.0);
-  g.velocityFf = v.get("velocity_ff");
-  g.accelFf = v.get("accel_ff");
-  g.integralLimit = v.get("integral_limit", g.integralLimit);
-  return g;
+  return paramsFrom<Gains>(desc, values);
 }
 
 PidController::PidController(const ModelDesc& desc, const Gains& g, const AxisControllerContext& ctx)

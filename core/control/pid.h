@@ -30,6 +30,8 @@ const ModelDesc& pidControllerDesc();
 
 class PidController final : public AxisController {
  public:
+  // Bound to the descriptions below (the defaults live there; an optional key that
+  // is absent keeps the value written here: its "off" value).
   struct Gains {
     double kp = 0.0, ki = 0.0, kd = 0.0;
     double filter = 0.0;  // derivative_filter_s, s

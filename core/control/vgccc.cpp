@@ -17,7 +17,7 @@ const ModelDesc& vgcccDesc() {
             "cos theta + kappa e_y / 2 (seed 001 Table 1; compared in seed 002 Table 2). Use with the "
             "circle estimator.";
     m.params = contour::cccGainParams("Cross-coupling gain G.");
-    m.params.push_back(contour::injectParam("error", "Default error, as the CCC of seed 001 Fig. 8."));
+    m.params.push_back(contour::injectParam<contour::CccParams>(Inject::Error, "Default error, as the CCC of seed 001 Fig. 8."));
     return m;
   }();
   return d;
@@ -26,12 +26,15 @@ const ModelDesc& vgcccDesc() {
 std::unique_ptr<ContourController> makeVgccc(const ParamValues& v) { return std::make_unique<VariableGainCcc>(v); }
 
 VariableGainCcc::VariableGainCcc(const ParamValues& v)
-    : InjectingController(contour::injectFrom(v)), values_(v), pid_(contour::pidFrom(v, 1e-3)) {}
+    : VariableGainCcc(paramsFrom<contour::CccParams>(vgcccDesc(), v)) {}
+
+VariableGainCcc::VariableGainCcc(const contour::CccParams& p)
+    : InjectingController(p.inject), params_(p), pid_(contour::pidFrom(p, 1e-3)) {}
 
 void VariableGainCcc::reset(const ContourControllerContext& ctx, bool) {
   if (!ctx.curve) throw std::invalid_argument("vgccc: no path");
   curve_ = ctx.curve;
-  pid_ = contour::pidFrom(values_, ctx.T);
+  pid_ = contour::pidFrom(params_, ctx.T);
 }
 
 Vec3 VariableGainCcc::correction(const SampleState& s, const ContourEstimate& e) {

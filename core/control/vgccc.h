@@ -19,6 +19,8 @@ std::unique_ptr<ContourController> makeVgccc(const ParamValues& v);
 
 class VariableGainCcc final : public InjectingController {
  public:
+  explicit VariableGainCcc(const contour::CccParams& p);
+  // From values, missing keys taking the defaults of vgcccDesc().
   explicit VariableGainCcc(const ParamValues& v);
   std::string_view type() const override { return "vgccc"; }
   void reset(const ContourControllerContext& ctx, bool keepLearned) override;
@@ -27,7 +29,7 @@ class VariableGainCcc final : public InjectingController {
   Vec3 correction(const SampleState& s, const ContourEstimate& e) override;
 
  private:
-  ParamValues values_;
+  contour::CccParams params_;
   ContourPid pid_;
   const geo::Curve* curve_ = nullptr;
 };

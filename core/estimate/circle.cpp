@@ -16,7 +16,9 @@ const ModelDesc& circleEstimatorDesc() {
     m.doc = "The path near the reference point replaced by its osculating circle (radius from the "
             "curve's curvature); seed 001 eqs 10-12, gains of Table 1. 2-D only.";
     m.params = {
-        ParamDesc::choice("form", "Form", {"taylor", "exact"}, "taylor",
+        ParamDesc::choice(&CircleEstimator::Params::form, "form", "Form",
+                          {{"taylor", CircleEstimator::Form::Taylor}, {"exact", CircleEstimator::Form::Exact}},
+                          CircleEstimator::Form::Taylor,
                           "taylor: the second-order model of seed 001 eq 12 (as in seed 001 Tables 3-7); "
                           "exact: the distance to the osculating circle, eq 10 (as in seed 002 Fig. 6)."),
     };
@@ -26,8 +28,7 @@ const ModelDesc& circleEstimatorDesc() {
 }
 
 std::unique_ptr<ContourEstimator> CircleEstimator::make(const ParamValues& v) {
-  Form f = v.has("form") && v.text("form") == "exact" ? Form::Exact : Form::Taylor;
-  return std::make_unique<CircleEstimator>(f);
+  return std::make_unique<CircleEstimator>(paramsFrom<Params>(circleEstimatorDesc(), v).form);
 }
 
 void CircleEstimator::reset(const EstimatorContext& ctx) {

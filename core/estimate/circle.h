@@ -33,6 +33,9 @@ const ModelDesc& circleEstimatorDesc();
 class CircleEstimator final : public EstimatorBase<CircleEstimator> {
  public:
   enum class Form { Taylor, Exact };
+  struct Params {  // bound to circleEstimatorDesc(), which holds the default
+    Form form = Form::Taylor;
+  };
   explicit CircleEstimator(Form form = Form::Taylor) : form_(form) {}
   static std::unique_ptr<ContourEstimator> make(const ParamValues& v);
 

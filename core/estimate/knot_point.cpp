@@ -17,7 +17,7 @@ const ModelDesc& knotPointEstimatorDesc() {
     m.doc = "Distance to the line through the two knot points nearest to the tool, found by a "
             "variable window over past knots (seed 001 section IV, eqs 22-24); 2-D and 3-D.";
     m.params = {
-        ParamDesc::integer("memory", "Knot memory", 1024, 3, 1 << 22,
+        ParamDesc::integer(&KnotPointEstimator::Params::memory, "memory", "Knot memory", KnotPointEstimator::Params{}.memory, 3, 1 << 22,
                            "Past knot points kept (seed 001 step 1); the window never searches further back."),
     };
     return m;
@@ -33,7 +33,7 @@ KnotPointEstimator::KnotPointEstimator(int memory) : memory_(std::max(3, memory)
 }
 
 std::unique_ptr<ContourEstimator> KnotPointEstimator::make(const ParamValues& v) {
-  return std::make_unique<KnotPointEstimator>(static_cast<int>(v.get("memory", 1024)));
+  return std::make_unique<KnotPointEstimator>(paramsFrom<Params>(knotPointEstimatorDesc(), v).memory);
 }
 
 void KnotPointEstimator::reset(const EstimatorContext& ctx) {

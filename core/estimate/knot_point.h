@@ -32,7 +32,11 @@ const ModelDesc& knotPointEstimatorDesc();
 
 class KnotPointEstimator final : public EstimatorBase<KnotPointEstimator> {
  public:
-  explicit KnotPointEstimator(int memory = 1024);
+  struct Params {  // bound to knotPointEstimatorDesc(), which reads its default here
+    int memory = 1024;
+  };
+  KnotPointEstimator() : KnotPointEstimator(Params{}.memory) {}
+  explicit KnotPointEstimator(int memory);
   static std::unique_ptr<ContourEstimator> make(const ParamValues& v);
 
   std::string_view name() const override { return "knot_point"; }

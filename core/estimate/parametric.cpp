@@ -8,8 +8,12 @@
 
 namespace cl {
 
+// The defaults are Settings' member initialisers (ParametricEstimator() uses them);
+// each description reads its default from there.
 const ModelDesc& parametricEstimatorDesc() {
   static const ModelDesc d = [] {
+    using S = ParametricEstimator::Settings;
+    const S d0;
     ModelDesc m;
     m.family = "estimator";
     m.type = "parametric";
@@ -17,16 +21,16 @@ const ModelDesc& parametricEstimatorDesc() {
     m.doc = "Foot point of the tool on the parametric path, (Q - P) . Q' = 0 by Newton-Raphson from "
             "the previous solution with a bisection fallback (seed 002 eqs 1-4); 2-D and 3-D.";
     m.params = {
-        ParamDesc::real("window_mm", "Search window", "mm", 5.0, 0, 1e4,
+        ParamDesc::real(&S::window, "window_mm", "Search window", "mm", d0.window, 0, 1e4,
                         "Half-width of the bracket around the previous solution, in arc length; the "
                         "foot point never moves further than this in one sample.")
             .exclusiveMin()
             .log(),
-        ParamDesc::integer("newton_iterations", "Newton iterations", 8, 1, 100,
+        ParamDesc::integer(&S::newtonIterations, "newton_iterations", "Newton iterations", d0.newtonIterations, 1, 100,
                            "Newton-Raphson steps before falling back to bisection."),
-        ParamDesc::integer("bisection_iterations", "Bisection iterations", 60, 1, 200,
+        ParamDesc::integer(&S::bisectionIterations, "bisection_iterations", "Bisection iterations", d0.bisectionIterations, 1, 200,
                            "Bisection steps of the fallback."),
-        ParamDesc::real("tolerance_mm", "Tolerance", "mm", 1e-10, 0, 1,
+        ParamDesc::real(&S::tolerance, "tolerance_mm", "Tolerance", "mm", d0.tolerance, 0, 1,
                         "Convergence when a step moves the foot point less than this.")
             .exclusiveMin()
             .log(),
@@ -37,12 +41,7 @@ const ModelDesc& parametricEstimatorDesc() {
 }
 
 std::unique_ptr<ContourEstimator> ParametricEstimator::make(const ParamValues& v) {
-  Settings st;
-  st.window = v.get("window_mm", st.window);
-  st.newtonIterations = static_cast<int>(v.get("newton_iterations", st.newtonIterations));
-  st.bisectionIterations = static_cast<int>(v.get("bisection_iterations", st.bisectionIterations));
-  st.tolerance = v.get("tolerance_mm", st.tolerance);
-  return std::make_unique<ParametricEstimator>(st);
+  return std::make_unique<ParametricEstimator>(paramsFrom<Settings>(parametricEstimatorDesc(), v));
 }
 
 void ParametricEstimator::reset(const EstimatorContext& ctx) {

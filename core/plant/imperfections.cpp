@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plant/param_read.h"
 
 namespace cl {
 
@@ -16,14 +15,14 @@ const ModelDesc& imperfectionsDesc() {
     m.doc = "Backlash between drive and table, encoder resolution and measurement noise; "
             "all zero = ideal axis.";
     m.params = {
-        ParamDesc::real("backlash_mm", "Backlash", "mm", 0, 0, 10,
+        ParamDesc::real(&ImperfectionParams::backlash, "backlash_mm", "Backlash", "mm", 0, 0, 10,
                         "Gap the drive must cross after a reversal before the table follows.")
             .tune(),
-        ParamDesc::real("resolution_mm", "Encoder resolution", "mm", 0, 0, 1,
+        ParamDesc::real(&ImperfectionParams::resolution, "resolution_mm", "Encoder resolution", "mm", 0, 0, 1,
                         "Measured positions are whole multiples of this; 0 = ideal encoder."),
-        ParamDesc::real("noise_mm", "Measurement noise", "mm", 0, 0, 1,
+        ParamDesc::real(&ImperfectionParams::noise, "noise_mm", "Measurement noise", "mm", 0, 0, 1,
                         "Standard deviation of Gaussian noise on every measured position."),
-        ParamDesc::integer("noise_seed", "Noise seed", 1, 0, 4294967295.0,
+        ParamDesc::integer(&ImperfectionParams::seed, "noise_seed", "Noise seed", 1, 0, 4294967295.0,
                            "Seed of the noise sequence; the same seed gives the same run."),
     };
     return m;
@@ -31,13 +30,17 @@ const ModelDesc& imperfectionsDesc() {
   return d;
 }
 
+ImperfectionParams imperfectionParams(const ParamValues& values) {
+  return paramsFrom<ImperfectionParams>(imperfectionsDesc(), values);
+}
+
 ImperfectPlant::ImperfectPlant(std::unique_ptr<AxisPlant> drive, const ParamValues& values, double T)
     : drive_(std::move(drive)), T_(T) {
-  const ParamValues v = plant::withDefaults(values, imperfectionsDesc());
-  backlash_ = v.get("backlash_mm");
-  resolution_ = v.get("resolution_mm");
-  noise_ = v.get("noise_mm");
-  seed_ = static_cast<std::uint64_t>(v.get("noise_seed"));
+  const ImperfectionParams p = imperfectionParams(values);
+  backlash_ = p.backlash;
+  resolution_ = p.resolution;
+  noise_ = p.noise;
+  seed_ = p.seed;
   measures_ = resolution_ > 0 || noise_ > 0;
   reset(drive_->position());
 }

@@ -30,6 +30,15 @@ namespace cl {
 // family "imperfections": backlash_mm, resolution_mm, noise_mm, noise_seed.
 const ModelDesc& imperfectionsDesc();
 
+// Bound to imperfectionsDesc(), which holds the defaults.
+struct ImperfectionParams {
+  double backlash = 0, resolution = 0, noise = 0;  // mm
+  std::uint64_t seed = 0;
+  // No backlash, an ideal encoder and no noise: the bare plant is enough.
+  bool ideal() const { return backlash == 0 && resolution == 0 && noise == 0; }
+};
+ImperfectionParams imperfectionParams(const ParamValues& values);
+
 class ImperfectPlant final : public AxisPlant {
  public:
   // `values` as read by readParams(node, imperfectionsDesc()); missing keys are ideal.

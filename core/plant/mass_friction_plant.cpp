@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plant/param_read.h"
 #include "plant/root_find.h"
 
 namespace cl {
@@ -25,20 +24,20 @@ const ModelDesc& massFrictionDesc() {
             "forces in N (seed 000 eqs 18-19, Table 1).";
     const double inf = std::numeric_limits<double>::infinity();
     m.params = {
-        ParamDesc::real("mass_kg", "Mass", "kg", 0.45, 0.01, 1e4,
+        ParamDesc::real(&MassFrictionPlant::Params::mass, "mass_kg", "Mass", "kg", 0.45, 0.01, 1e4,
                         "m of seed 000 eq 18 (Table 1: 0.45 X, 0.65 Y).")
             .tune(),
-        ParamDesc::real("viscous", "Viscous friction B", "N*s/mm", 0.01, 0, 10,
+        ParamDesc::real(&MassFrictionPlant::Params::viscous, "viscous", "Viscous friction B", "N*s/mm", 0.01, 0, 10,
                         "B of seed 000 eq 19 (Table 1: 0.01)."),
-        ParamDesc::real("coulomb_n", "Coulomb friction f_c", "N", 3.0, 0, 1e5,
+        ParamDesc::real(&MassFrictionPlant::Params::coulomb, "coulomb_n", "Coulomb friction f_c", "N", 3.0, 0, 1e5,
                         "f_c of seed 000 eq 19 (Table 1: 3 X, 4 Y).")
             .tune(),
-        ParamDesc::real("static_n", "Static friction f_s", "N", 1.0, 0, 1e5,
+        ParamDesc::real(&MassFrictionPlant::Params::stat, "static_n", "Static friction f_s", "N", 1.0, 0, 1e5,
                         "f_s of seed 000 eq 19: extra friction at standstill, decaying as "
                         "e^{-alpha |v|} (Table 1: 1 X, 1.5 Y). Breakaway is f_c + f_s."),
-        ParamDesc::real("stribeck", "Stribeck decay alpha", "s/mm", 2.0, 0, 1000,
+        ParamDesc::real(&MassFrictionPlant::Params::stribeck, "stribeck", "Stribeck decay alpha", "s/mm", 2.0, 0, 1000,
                         "alpha of seed 000 eq 19 (Table 1: 2); 0 keeps f_s at every speed."),
-        ParamDesc::real("saturation", "Force saturation", "N", 100.0, 0, inf,
+        ParamDesc::real(&MassFrictionPlant::Params::saturation, "saturation", "Force saturation", "N", 100.0, 0, inf,
                         "|u| limit of the drive; absent = none.")
             .exclusiveMin()
             .opt(),
@@ -49,15 +48,7 @@ const ModelDesc& massFrictionDesc() {
 }
 
 MassFrictionPlant::Params MassFrictionPlant::fromValues(const ParamValues& values) {
-  const ParamValues v = plant::withDefaults(values, massFrictionDesc());
-  Params p;
-  p.mass = v.get("mass_kg");
-  p.viscous = v.get("viscous");
-  p.coulomb = v.get("coulomb_n");
-  p.stat = v.get("static_n");
-  p.stribeck = v.get("stribeck");
-  p.saturation = v.get("saturation", p.saturation);
-  return p;
+  return paramsFrom<Params>(massFrictionDesc(), values);
 }
 
 std::unique_ptr<AxisPlant> makeMassFrictionPlant(const ParamValues& values, const PlantContext& ctx) {

@@ -28,7 +28,9 @@ std::unique_ptr<AxisPlant> makeMassFrictionPlant(const ParamValues& values, cons
 
 class MassFrictionPlant final : public AxisPlant {
  public:
-  // Build with defaults() or fromValues(): the defaults live in massFrictionDesc() only.
+  // Build with defaults() or fromValues(): the defaults live in massFrictionDesc() only,
+  // whose descriptions are bound to these members (an optional key that is absent
+  // keeps the value written here: its "off" value).
   struct Params {
     double mass = 1.0;      // kg
     double viscous = 0.0;   // B, N*s/mm

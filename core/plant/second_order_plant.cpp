@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <numbers>
 
-#include "plant/param_read.h"
 
 namespace cl {
 
@@ -17,17 +16,17 @@ const ModelDesc& secondOrderDesc() {
             "advanced by its exact ZOH. The defaults give about 100 rad/s and damping 0.7 with kp = 5.";
     const double inf = std::numeric_limits<double>::infinity();
     m.params = {
-        ParamDesc::real("inertia_kg_m2", "Inertia J", "kg*m^2", 1e-3, 1e-8, 100,
+        ParamDesc::real(&SecondOrderPlant::Params::inertia, "inertia_kg_m2", "Inertia J", "kg*m^2", 1e-3, 1e-8, 100,
                         "Motor, screw and table inertia reflected to the motor shaft."),
-        ParamDesc::real("damping_nm_s", "Viscous damping B", "N*m*s/rad", 0.14, 0, 1e4,
+        ParamDesc::real(&SecondOrderPlant::Params::damping, "damping_nm_s", "Viscous damping B", "N*m*s/rad", 0.14, 0, 1e4,
                         "Viscous torque per rad/s of motor speed."),
-        ParamDesc::real("torque_constant_nm", "Torque constant Kt", "N*m/u", 2.5, 0, 1e4,
+        ParamDesc::real(&SecondOrderPlant::Params::torqueConstant, "torque_constant_nm", "Torque constant Kt", "N*m/u", 2.5, 0, 1e4,
                         "Motor torque per unit of controller output.")
             .exclusiveMin(),
-        ParamDesc::real("pitch_mm", "Lead-screw pitch", "mm/rev", 5.0, 0, 1000,
+        ParamDesc::real(&SecondOrderPlant::Params::pitch, "pitch_mm", "Lead-screw pitch", "mm/rev", 5.0, 0, 1000,
                         "Table travel per motor revolution.")
             .exclusiveMin(),
-        ParamDesc::real("saturation", "Input saturation", "u", 10.0, 0, inf,
+        ParamDesc::real(&SecondOrderPlant::Params::saturation, "saturation", "Input saturation", "u", 10.0, 0, inf,
                         "|u| limit of the drive; absent = none.")
             .exclusiveMin()
             .opt(),
@@ -38,14 +37,7 @@ const ModelDesc& secondOrderDesc() {
 }
 
 SecondOrderPlant::Params SecondOrderPlant::fromValues(const ParamValues& values) {
-  const ParamValues v = plant::withDefaults(values, secondOrderDesc());
-  Params p;
-  p.inertia = v.get("inertia_kg_m2");
-  p.damping = v.get("damping_nm_s");
-  p.torqueConstant = v.get("torque_constant_nm");
-  p.pitch = v.get("pitch_mm");
-  p.saturation = v.get("saturation", p.saturation);
-  return p;
+  return paramsFrom<Params>(secondOrderDesc(), values);
 }
 
 std::unique_ptr<AxisPlant> makeSecondOrderPlant(const ParamValues& values, const PlantContext& ctx) {

@@ -23,7 +23,9 @@ std::unique_ptr<AxisPlant> makeSecondOrderPlant(const ParamValues& values, const
 
 class SecondOrderPlant final : public AxisPlant {
  public:
-  // Build with defaults() or fromValues(): the defaults live in secondOrderDesc() only.
+  // Build with defaults() or fromValues(): the defaults live in secondOrderDesc() only,
+  // whose descriptions are bound to these members (an optional key that is absent
+  // keeps the value written here: its "off" value).
   struct Params {
     double inertia = 1.0;         // J, kg*m^2
     double damping = 0.0;         // B, N*m*s/rad

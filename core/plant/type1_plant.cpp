@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plant/param_read.h"
 #include "plant/root_find.h"
 
 namespace cl {
@@ -22,28 +21,28 @@ const ModelDesc& type1Desc() {
             "(seed 001 eq 2). Friction and d are in the drive's input units.";
     const double inf = std::numeric_limits<double>::infinity();
     m.params = {
-        ParamDesc::real("time_constant_s", "Velocity-loop time constant", "s", 0.045, 1e-4, 100,
+        ParamDesc::real(&Type1Plant::Params::tau, "time_constant_s", "Velocity-loop time constant", "s", 0.045, 1e-4, 100,
                         "tau of the velocity loop (seed 001 Table 2: 45 ms X, 65 ms Y).")
             .tune(),
-        ParamDesc::real("gain_per_s", "Open-loop gain", "1/s", 10.0, 0, 1000,
+        ParamDesc::real(&Type1Plant::Params::gain, "gain_per_s", "Open-loop gain", "1/s", 10.0, 0, 1000,
                         "K: mm/s of velocity per unit input, so kp K is the velocity gain "
                         "(seed 001 Table 2: 10.0 X, 11.5 Y).")
             .exclusiveMin()
             .tune(),
-        ParamDesc::real("current_lag_s", "Current-loop lag", "s", 0.002, 1e-5, 1,
+        ParamDesc::real(&Type1Plant::Params::currentLag, "current_lag_s", "Current-loop lag", "s", 0.002, 1e-5, 1,
                         "First-order lag tau_c of the current loop on u before the velocity loop "
                         "(seed 001 section VI); absent = none.")
             .opt(),
-        ParamDesc::real("saturation", "Input saturation", "u", 10.0, 0, inf,
+        ParamDesc::real(&Type1Plant::Params::saturation, "saturation", "Input saturation", "u", 10.0, 0, inf,
                         "|u| limit of the drive; absent = none.")
             .exclusiveMin()
             .opt(),
-        ParamDesc::real("coulomb", "Coulomb friction", "u", 0, 0, 1e6,
+        ParamDesc::real(&Type1Plant::Params::coulomb, "coulomb", "Coulomb friction", "u", 0, 0, 1e6,
                         "D_f sgn(v) as an input disturbance (seed 001 eq 5; Table 2: 0.2 X, 0.3 Y).")
             .tune(),
-        ParamDesc::real("viscous", "Viscous friction", "u*s/mm", 0, 0, 1,
+        ParamDesc::real(&Type1Plant::Params::viscous, "viscous", "Viscous friction", "u*s/mm", 0, 0, 1,
                         "Input-side friction per mm/s of velocity (seed 001 section II.2)."),
-        ParamDesc::real("static", "Static friction", "u", 0, 0, 1e6,
+        ParamDesc::real(&Type1Plant::Params::stat, "static", "Static friction", "u", 0, 0, 1e6,
                         "Extra breakaway force at standstill: the axis sticks while "
                         "|u - d| <= coulomb + static."),
     };
@@ -53,16 +52,7 @@ const ModelDesc& type1Desc() {
 }
 
 Type1Plant::Params Type1Plant::fromValues(const ParamValues& values) {
-  const ParamValues v = plant::withDefaults(values, type1Desc());
-  Params p;
-  p.tau = v.get("time_constant_s");
-  p.gain = v.get("gain_per_s");
-  p.currentLag = v.get("current_lag_s", 0.0);
-  p.saturation = v.get("saturation", p.saturation);
-  p.coulomb = v.get("coulomb");
-  p.viscous = v.get("viscous");
-  p.stat = v.get("static");
-  return p;
+  return paramsFrom<Params>(type1Desc(), values);
 }
 
 std::unique_ptr<AxisPlant> makeType1Plant(const ParamValues& values, const PlantContext& ctx) {

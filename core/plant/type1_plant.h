@@ -31,7 +31,9 @@ std::unique_ptr<AxisPlant> makeType1Plant(const ParamValues& values, const Plant
 
 class Type1Plant final : public AxisPlant {
  public:
-  // Build with defaults() or fromValues(): the defaults live in type1Desc() only.
+  // Build with defaults() or fromValues(): the defaults live in type1Desc() only,
+  // whose descriptions are bound to these members (an optional key that is absent
+  // keeps the value written here: its "off" value).
   struct Params {
     double tau = 0.0;         // s
     double gain = 0.0;        // K, 1/s

@@ -10,8 +10,7 @@ AxisRuntime::AxisRuntime(const AxisSpec& spec, double T) {
   cctx.ffVelGain = plant_->steadyInputForVelocity(1.0);
   cctx.ffAccGain = plant_->inputForAcceleration(1.0);
   const ParamValues& im = spec.imperfections;
-  bool ideal = im.get("backlash_mm", 0.0) == 0 && im.get("resolution_mm", 0.0) == 0 && im.get("noise_mm", 0.0) == 0;
-  if (!ideal) {
+  if (!imperfectionParams(im).ideal()) {
     auto wrapped = makeImperfectPlant(std::move(plant_), im, pctx);
     imperfect_ = wrapped.get();
     plant_ = std::move(wrapped);

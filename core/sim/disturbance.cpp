@@ -8,13 +8,13 @@
 namespace cl::sim {
 
 Disturbance::Disturbance(const Scenario& s, double /*T*/) {
-  const ParamValues& p = s.disturbance;
-  d0_ = p.get("cutting_force_n", 0.0);
-  kc_ = p.get("kc", 0.0);
-  gamma_ = p.get("exponent", 0.73);
-  start_ = p.get("start_s", 0.0);
-  gain_ = p.get("input_gain", 1.0);
-  double phi = p.get("angle_deg", 0.0) * std::numbers::pi / 180.0;
+  const DisturbanceParams p = s.disturbanceParams();
+  d0_ = p.force;
+  kc_ = p.kc;
+  gamma_ = p.exponent;
+  start_ = p.start;
+  gain_ = p.inputGain;
+  double phi = p.angleDeg * std::numbers::pi / 180.0;
   cosPhi_ = std::cos(phi);
   sinPhi_ = std::sin(phi);
   active_ = d0_ > 0 || kc_ > 0;

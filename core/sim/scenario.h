@@ -6,10 +6,37 @@
 #include <string>
 #include <vector>
 
+#include "motion/interpolator.h"
 #include "util/param.h"
 #include "util/json_doc.h"
 
 namespace cl {
+
+// The scenario's own blocks as typed structs, bound to simulationDesc(), feedDesc()
+// and disturbanceDesc() (the keys, defaults and ranges are written there only).
+struct SimParams {
+  double samplingTime = 0;     // sampling_time_s
+  int iterations = 0;          // iterations
+  double settleTime = 0;       // settle_time_s
+  double divergenceLimit = 0;  // divergence_limit_mm
+};
+struct FeedParams {
+  double rate = 0;  // rate_mm_s
+  motion::Profile profile = motion::Profile::Constant;
+  double accel = 0, jerk = 0;  // accel_mm_s2, jerk_mm_s3
+  motion::StepMode interpolation = motion::StepMode::ArcLength;
+  double chordTolerance = 0;  // chord_tolerance_mm
+  double cornerStopDeg = 0;   // corner_stop_deg
+  double rapid = 0;           // rapid_mm_s
+};
+struct DisturbanceParams {
+  double force = 0;     // cutting_force_n
+  double kc = 0;        // kc
+  double exponent = 0;  // exponent
+  double angleDeg = 0;  // angle_deg
+  double start = 0;     // start_s
+  double inputGain = 0; // input_gain
+};
 
 struct AxisSpec {
   std::string name;        // "x", "y" or "z"
@@ -37,9 +64,13 @@ struct Scenario {
   // paths into metrics.json. Null if none.
   Json paper;
 
-  double T() const { return sim.get("sampling_time_s"); }
-  int iterations() const { return static_cast<int>(sim.get("iterations")); }
+  double T() const { return simParams().samplingTime; }
+  int iterations() const { return simParams().iterations; }
   int naxes() const { return static_cast<int>(axes.size()); }
+  // The blocks as typed structs (absent keys take their defaults).
+  SimParams simParams() const;
+  FeedParams feedParams() const;
+  DisturbanceParams disturbanceParams() const;
 };
 
 // Parameter descriptions of the scenario's own blocks (the model blocks use the

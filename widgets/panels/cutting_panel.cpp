@@ -117,7 +117,7 @@ void CuttingPanel::updateForces() {
   // The closed-form model is a few thousand multiplications: it runs right here,
   // not on the simulation worker.
   const Scenario& s = doc_->scenario();
-  const double feedMmS = s.feed.get("rate_mm_s", 0.0);
+  const double feedMmS = s.feedParams().rate;
   try {
     CuttingDisturbance cd(valuesOf(draft_), s.baseDir);
     cutting::CuttingConditions c = cd.conditions();

@@ -150,3 +150,22 @@ TEST(CecUnits, SignedIntegralUnwindsWhenTheToolCrossesThePath) {
   EXPECT_NEAR(run(true), 0.0, 1e-15);
   EXPECT_NEAR(run(false), -50.0 * 1e-3 * 0.01 * 200, 1e-12);
 }
+
+TEST(CecUnits, WithoutAnInjectKeyTheCorrectionEntersAtTheOutputAsDescribed) {
+  // Values built in code that leave "inject" out get cecDesc()'s default (output),
+  // the same as a scenario file that leaves it out.
+  ParamValues v;
+  v.set("kp", 2.0);
+  v.set("ki", 0.0);
+  v.set("kd", 0.0);
+  v.set("signed", 1.0);
+  ContourErrorController c(v);
+  EXPECT_EQ(c.inject(), Inject::Output);
+  c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
+  SampleState s = sample2D();
+  const Vec3 n(0, 1, 0);
+  EXPECT_EQ(c.errorCorrection(s, estimate(0.01, n, 0.01 * n)), Vec3::Zero());
+  EXPECT_NEAR(c.outputCorrection(s, ContourEstimate{}, Vec3::Zero()).y(), 2.0 * 0.01, 1e-15);
+  // The cross-coupled controllers' default stays error.
+  EXPECT_EQ(CrossCoupledController(ParamValues{}).inject(), Inject::Error);
+}
