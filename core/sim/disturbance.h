@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "sim/sample.h"
+#include "estimate/sample.h"
 #include "sim/scenario.h"
 
 namespace cl {

@@ -1,23 +1,6 @@
-// What the controllers and estimators see at one sample k (t = k T).
+// Moved to estimate/sample.h (the area that reads it). This forward stays only so
+// that branches written against the old place still build; include
+// "estimate/sample.h" instead. Remove once no file includes this one.
 #pragma once
 
-#include "geometry/curve.h"
-
-namespace cl {
-
-using geo::Vec3;
-
-struct SampleState {
-  int k = 0;
-  double t = 0.0;
-  int naxes = 2;          // 2 (X, Y) or 3 (X, Y, Z); unused components are 0
-  Vec3 ref = Vec3::Zero();     // reference knot point P*(k), mm
-  Vec3 refVel = Vec3::Zero();  // reference velocity, mm/s
-  Vec3 refAcc = Vec3::Zero();  // reference acceleration, mm/s^2
-  double refU = 0.0;           // curve parameter of the reference point
-  Vec3 pos = Vec3::Zero();     // measured tool position P(k), mm
-  Vec3 vel = Vec3::Zero();     // measured tool velocity (backward difference), mm/s
-  Vec3 err = Vec3::Zero();     // tracking error ref - pos, mm
-};
-
-}  // namespace cl
+#include "estimate/sample.h"

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "estimate/contour_estimator.h"
-#include "sim/sample.h"
+#include "estimate/sample.h"
 
 namespace cl::neuro {
 
