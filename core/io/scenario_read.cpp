@@ -1,6 +1,4 @@
 // Scenario JSON -> Scenario, validated against the parameter descriptions.
-#include <algorithm>
-#include <set>
 
 #include "control/axis_controller.h"
 #include "control/contour_controller.h"
@@ -10,6 +8,7 @@
 #include "plant/axis_plant.h"
 #include "plant/imperfections.h"
 #include "sim/simulation.h"
+#include "sim/validate.h"
 
 namespace cl::io {
 
@@ -88,27 +87,13 @@ LoadedScenario readScenario(const JsonDoc& doc) {
     }
     if (c.has("controller"))
       s.contourController = readModel(c.at("controller"), contourControllerDescs(), "contour controller");
-    if (s.contourController.type != "none" && s.estimator == "none") {
-      auto probe = makeContourController(s.contourController);
-      if (probe->needsEstimate())
-        c.at("controller").at("type").fail("contour controller '" + s.contourController.type +
-                                           "' needs an estimator: set contour.estimator");
-    }
   }
 
-  // Models to compare on the same run.
+  // Models to compare on the same run (names checked by validate() below).
   if (root.has("compare_estimators")) {
     JsonNode list = root.at("compare_estimators");
     if (!list.isArray()) list.fail("compare_estimators must be an array of estimator names");
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      JsonNode item = list.at(i);
-      std::string n = item.string();
-      if (!findModel(estimatorDescs(), n))
-        item.fail("unknown estimator '" + n + "' (known: " + listTypes(estimatorDescs()) + ")");
-      if (!seen.insert(n).second) item.fail("estimator '" + n + "' is listed twice");
-      s.compareEstimators.push_back(n);
-    }
+    for (std::size_t i = 0; i < list.size(); ++i) s.compareEstimators.push_back(list.at(i).string());
   }
 
   if (root.has("disturbance")) {
@@ -138,23 +123,13 @@ LoadedScenario readScenario(const JsonDoc& doc) {
   JsonNode pathNode = root.at("path");
   s.path = pathNode.json();
   out.path = buildScenarioPath(s, &pathNode);
-  if (out.path->dim() == 3 && s.naxes() < 3)
-    pathNode.fail("the path is 3-D (z varies) but axes has no 'z' entry");
 
-  // 2-D-only models on 3-D paths.
-  if (out.path->dim() == 3) {
-    auto check = [&](const std::string& name, const JsonNode& where) {
-      if (name == "none") return;
-      auto est = makeEstimator(ModelConfig{name, defaultValues(*findModel(estimatorDescs(), name))});
-      if (!est->supports3D())
-        where.fail("estimator '" + name + "' is 2-D only and the path is 3-D (use tangent, vector_estimate, "
-                   "knot_point or parametric)");
-    };
-    if (root.has("contour") && root.at("contour").has("estimator"))
-      check(s.estimator, root.at("contour").at("estimator"));
-    for (std::size_t i = 0; i < s.compareEstimators.size(); ++i)
-      check(s.compareEstimators[i], root.at("compare_estimators").at(i));
-  }
+  // The rules across blocks, located in this file. A missing weights file is left
+  // to the run, which names the file it could not open.
+  ValidateOptions opt;
+  opt.path = out.path.get();
+  opt.files = false;
+  validate(s, opt, DocPlaces(doc));
   return out;
 }
 

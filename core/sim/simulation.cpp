@@ -21,9 +21,10 @@
 
 namespace cl {
 
-std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located) {
-  geo::PathFileImporter importer = [](const JsonNode& n, std::string_view type, const std::string& base) {
-    return io::importPath(n, type, base);
+std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located,
+                                              const std::function<void(const std::string&)>& warn) {
+  geo::PathFileImporter importer = [&warn](const JsonNode& n, std::string_view type, const std::string& base) {
+    return warn ? io::importPath(n, type, base, warn) : io::importPath(n, type, base);
   };
   if (located) return geo::buildPath(*located, s.baseDir, importer);
   // Without the file, wrap the object so that messages still say "path.radius".

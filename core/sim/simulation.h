@@ -76,8 +76,10 @@ struct SimOptions {
 
 // The path the scenario describes (file names resolved against scenario.baseDir).
 // With `located` (the "path" node of the scenario file) errors point into the
-// file; without, they name the keys only.
-std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located = nullptr);
+// file; without, they name the keys only. The file readers' warnings go to `warn`
+// when given (the GUI shows them).
+std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located = nullptr,
+                                              const std::function<void(const std::string&)>& warn = {});
 
 // Runs the scenario. Throws InputError for bad settings, UnstableError when the
 // run diverges, Cancelled when cancelled.

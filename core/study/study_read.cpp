@@ -6,6 +6,7 @@
 #include "control/contour_controller.h"
 #include "estimate/contour_estimator.h"
 #include "sim/simulation.h"
+#include "sim/validate.h"
 #include "study/study.h"
 
 namespace cl::study {
@@ -41,8 +42,6 @@ std::vector<StudyPath> readPaths(const JsonNode& root, const StudySpec& spec, co
     tmp.path = pathNode.json();
     p.curve = buildScenarioPath(tmp, &pathNode);
     p.path = pathNode.json();
-    if (p.curve->dim() == 3 && spec.base.scenario.naxes() < 3)
-      pathNode.fail("the path is 3-D (z varies) but the base scenario has no 'z' axis");
     if (item.has("feed_mm_s")) {
       JsonNode f = item.at("feed_mm_s");
       p.feed = f.number();
@@ -210,9 +209,40 @@ void readPaper(const JsonNode& root, StudySpec& spec) {
   }
 }
 
-// One scenario per case; checks the combinations the scenario reader would refuse.
+// Where the keys of one case's scenario are in the study file: the estimator and
+// the controller at the node that chose the estimator, the path at the path's
+// entry, the compared models at their list (or the base), the rest at the base.
+class StudyPlaces final : public ScenarioPlaces {
+ public:
+  StudyPlaces(const JsonNode& root, const JsonNode& path, const JsonNode& estimator, const JsonNode& controller,
+              std::string label)
+      : root_(root), path_(path), estimator_(estimator), controller_(controller), label_(std::move(label)) {}
+  std::optional<SourceLoc> locate(const std::string& key) const override {
+    auto starts = [&](const char* p) { return key.rfind(p, 0) == 0; };
+    // A controller that needs an estimator: at the choice of the estimator.
+    if (starts("contour.estimator") || key == "contour.controller.type") return estimator_.loc();
+    if (starts("contour.controller")) return controller_.loc();
+    if (starts("path") || starts("feed")) return path_.loc();
+    if (starts("compare_estimators[") && root_.has("compare_estimators")) {
+      const std::size_t i = std::stoul(key.substr(std::string("compare_estimators[").size()));
+      return root_.at("compare_estimators").at(i).loc();
+    }
+    return root_.at("base").loc();
+  }
+  std::string pathName() const override { return "path '" + label_ + "'"; }
+  std::string missingZ() const override { return "the base scenario has no 'z' axis"; }
+
+ private:
+  JsonNode root_, path_, estimator_, controller_;
+  std::string label_;
+};
+
+// One scenario per case; each is checked by validate() before anything runs.
 void expand(const JsonNode& root, StudySpec& spec) {
   const Scenario& b = spec.base.scenario;
+  auto pathNode = [&](std::size_t pi) {
+    return root.has("paths") ? root.at("paths").at(pi).at("path") : root.at("base");
+  };
   // Where to point at for a bad (path, estimator, controller) combination.
   auto whereEstimator = [&](std::size_t ci, const std::string& est) {
     if (!spec.controllers[ci].estimator.empty()) return root.at("controllers").at(ci).at("estimator");
@@ -230,11 +260,8 @@ void expand(const JsonNode& root, StudySpec& spec) {
       const std::vector<std::string> ests =
           ctl.estimator.empty() ? spec.estimators : std::vector<std::string>{ctl.estimator};
       for (const std::string& est : ests) {
-        if (est != "none" && path.curve->dim() == 3 &&
-            !makeEstimator(ModelConfig{est, defaultValues(*findModel(estimatorDescs(), est))})->supports3D())
-          whereEstimator(ci, est).fail("estimator '" + est + "' is 2-D only and path '" + path.label + "' is 3-D");
-        if (ctl.config.type != "none" && est == "none" && makeContourController(ctl.config)->needsEstimate())
-          whereEstimator(ci, est).fail("contour controller '" + ctl.label + "' needs an estimator, not 'none'");
+        const StudyPlaces places(root, pathNode(pi), whereEstimator(ci, est),
+                                 root.has("controllers") ? root.at("controllers").at(ci) : root.at("base"), path.label);
         const bool swept = !spec.sweepKey.empty() &&
                            findModel(contourControllerDescs(), ctl.config.type)->find(spec.sweepKey) != nullptr;
         const std::size_t nv = swept ? spec.sweepValues.size() : 1;
@@ -258,6 +285,10 @@ void expand(const JsonNode& root, StudySpec& spec) {
           if (swept) s.contourController.values.set(spec.sweepKey, c.value);
           s.name = b.name + " [" + path.label + ", " + est + ", " + ctl.label +
                    (swept ? ", " + spec.sweepKey + " " + std::to_string(c.value) : std::string()) + "]";
+          // The rules across blocks (core/sim/validate.h), located in the study file.
+          ValidateOptions opt;
+          opt.path = path.curve.get();
+          validate(s, opt, places);
           c.scenario = std::move(s);
           spec.cases.push_back(std::move(c));
         }
@@ -287,27 +318,12 @@ StudySpec readStudy(const JsonDoc& doc) {
   if (root.has("compare_estimators")) {
     JsonNode list = root.at("compare_estimators");
     if (!list.isArray()) list.fail("compare_estimators must be an array of estimator names");
-    std::vector<std::string> names;
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      std::string n = list.at(i).string();
-      if (!findModel(estimatorDescs(), n))
-        list.at(i).fail("unknown estimator '" + n + "' (known: " + listTypes(estimatorDescs()) + ")");
-      if (!seen.insert(n).second) list.at(i).fail("estimator '" + n + "' is listed twice");
-      names.push_back(n);
-    }
+    std::vector<std::string> names;  // checked with each case by validate()
+    for (std::size_t i = 0; i < list.size(); ++i) names.push_back(list.at(i).string());
     spec.base.scenario.compareEstimators = names;
   }
 
   spec.paths = readPaths(root, spec, baseDir);
-  // 2-D-only compared models on 3-D paths.
-  for (const auto& p : spec.paths)
-    for (std::size_t i = 0; i < spec.base.scenario.compareEstimators.size(); ++i) {
-      const std::string& n = spec.base.scenario.compareEstimators[i];
-      if (p.curve->dim() == 3 && !makeEstimator(ModelConfig{n, defaultValues(*findModel(estimatorDescs(), n))})->supports3D())
-        (root.has("compare_estimators") ? root.at("compare_estimators").at(i) : baseNode)
-            .fail("compared estimator '" + n + "' is 2-D only and path '" + p.label + "' is 3-D");
-    }
   spec.estimators = readEstimators(root, spec);
   spec.estimatorParams = readEstimatorParams(root);
   spec.controllers = readControllers(root, spec);

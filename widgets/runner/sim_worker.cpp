@@ -4,10 +4,9 @@
 #include <cmath>
 #include <exception>
 
-#include "gcode/path_import.h"
-#include "geometry/path_json.h"
 #include "io/results_io.h"
 #include "runner/validate.h"
+#include "sim/simulation.h"
 #include "util/error.h"
 
 namespace cl::gui {
@@ -43,14 +42,7 @@ std::shared_ptr<const geo::Curve> SimWorker::pathFor(const RunRequest& req, std:
   }
   std::shared_ptr<const geo::Curve> path = req.path;
   std::vector<std::string> warn;
-  if (!path) {
-    // As buildScenarioPath, but with the readers' warnings collected for the status line.
-    geo::PathFileImporter importer = [&warn](const JsonNode& n, std::string_view type, const std::string& base) {
-      return io::importPath(n, type, base, [&warn](const std::string& w) { warn.push_back(w); });
-    };
-    auto doc = JsonDoc::fromJson(Json{{"path", s.path}}, "");
-    path = geo::buildPath(doc->root().at("path"), s.baseDir, importer);
-  }
+  if (!path) path = buildScenarioPath(s, nullptr, [&warn](const std::string& w) { warn.push_back(w); });
   cachedJson_ = s.path;
   cachedBaseDir_ = s.baseDir;
   cachedPath_ = path;
