@@ -141,6 +141,9 @@ Json perTestJson(const PreparedTests& data, const std::vector<TestPrediction>& p
 void writeModel(const std::string& path, const CoefficientModel& m) {
   namespace fs = std::filesystem;
   fs::path dst(path);
+  if (path.empty()) throw argError("--out", "needs a file name, not an empty string");
+  std::error_code sec;
+  if (fs::is_directory(dst, sec)) throw argError("--out", "'" + path + "' is a folder; name the model file");
   std::random_device rd;
   fs::path tmp = dst.parent_path() / (".contourlab-tmp-" + std::to_string(rd()) + ".json");
   {
@@ -149,14 +152,18 @@ void writeModel(const std::string& path, const CoefficientModel& m) {
     if (!f) {
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw InputError(SourceLoc{path, 0, 0}, "cannot write the model file");
+      throw argError("--out", "cannot write the model file '" + path + "'" +
+                                  (fs::is_directory(dst.parent_path().empty() ? fs::path(".") : dst.parent_path(), ec)
+                                       ? std::string()
+                                       : ": no such folder"));
     }
   }
   std::error_code ec;
   fs::rename(tmp, dst, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    throw InputError(SourceLoc{path, 0, 0}, "cannot write the model file");
+    throw argError("--out", "cannot write the model file '" + path + "': " + why);
   }
 }
 
@@ -196,7 +203,15 @@ int fitCmd(const Args& args) {
     ho.repeats = nn ? repeats : 0;
     ho.seed = seed;
     ho.mlp = mo;
-    HoldoutResult r = runHoldout(data, ho);
+    HoldoutResult r = [&] {
+      try {
+        return runHoldout(data, ho);
+      } catch (const InputError& e) {
+        // The only unlocated refusal of a hold-out study is its --omit count.
+        if (e.loc().file.empty() && omit > 0 && e.message().rfind("cannot omit", 0) == 0) throw argError("--omit", e.message());
+        throw;
+      }
+    }();
     Json s = {{"omit", omit}, {"repeats", ho.repeats}, {"seed", seed}, {"omitted", r.omitted}, {"trained_on", r.trainedOn}};
     bool held = omit > 0;
     s["lms_a"] = errorsJson(r.lmsA, held ? &r.lmsAOmitted : nullptr);
@@ -259,7 +274,17 @@ int forcesCmd(const Args& args) {
   c.spindleRpm = parseNumber(a, "--rpm");
   c.feedMmMin = parseNumber(a, "--feed");
   c.mode = a.has("--up") ? MillingMode::Up : MillingMode::Down;
-  validate(c);
+  try {
+    validate(c);
+  } catch (const InputError& e) {
+    // The core names the quantity; the user typed an option: name that.
+    static const std::pair<const char*, const char*> kOptionOf[] = {
+        {"diameter", "--diameter"}, {"flutes", "--flutes"},     {"helix", "--helix-deg"}, {"radial", "--radial"},
+        {"axial", "--axial"},       {"spindle", "--rpm"},       {"feed", "--feed"}};
+    for (const auto& [word, option] : kOptionOf)
+      if (e.message().rfind(word, 0) == 0) throw argError(option, e.message());
+    throw;
+  }
   int revs = a.has("--revs") ? static_cast<int>(parseInteger(a, "--revs", 1, 10000)) : 1;
   int steps = a.has("--steps") ? static_cast<int>(parseInteger(a, "--steps", 1, 100000)) : 360;
   int discs = a.has("--discs") ? static_cast<int>(parseInteger(a, "--discs", 1, 1000)) : 50;

@@ -18,6 +18,7 @@ int cmdRun(const Args& args) {
   if (pa.positional.size() != 1)
     return fail("usage: contourlab-cli run SCENARIO.json --out DIR [--quiet] [--no-trace] [--save-weights FILE]");
   if (!pa.has("--out")) return fail("run: --out DIR is required");
+  checkOutputFolder(pa.value("--out"));  // before the run, not after it
   io::LoadedScenario ls = io::readScenarioFile(pa.positional[0]);
   const bool saveWeights = pa.has("--save-weights");
   if (saveWeights && ls.scenario.contourController.type != "neuro")
@@ -39,7 +40,13 @@ int cmdRun(const Args& args) {
       if (!tc) throw InputError({pa.value("--out"), 0, 0}, "cannot write trace.csv");
     }
     // The trained net of the last pass (docs/neuro.md); if it cannot be written, no output is left.
-    if (saveWeights) neuro::saveWeights(capture->weights(), pa.value("--save-weights"));
+    if (saveWeights) {
+      try {
+        neuro::saveWeights(capture->weights(), pa.value("--save-weights"));
+      } catch (const InputError& e) {
+        throw argError("--save-weights", "'" + pa.value("--save-weights") + "': " + e.message());
+      }
+    }
   });
   if (!pa.has("--quiet")) io::printSummary(std::cout, ls.scenario, metrics);
   return 0;

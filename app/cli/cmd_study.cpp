@@ -15,6 +15,7 @@ int cmdStudy(const Args& args) {
   if (pa.positional.size() != 1)
     return fail("usage: contourlab-cli study STUDY.json --out DIR [--threads N] [--quiet]");
   if (!pa.has("--out")) return fail("study: --out DIR is required");
+  checkOutputFolder(pa.value("--out"));  // before the run, not after it
   study::RunOptions opt;
   if (pa.has("--threads")) {
     const std::string t = pa.value("--threads");

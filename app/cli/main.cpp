@@ -2,7 +2,10 @@
 // done by core/ and the cmd_*.cpp files.
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "commands.h"
@@ -53,7 +56,24 @@ int main(int argc, char** argv) {
   } catch (const cl::UnstableError& e) {
     std::cerr << e.what() << std::endl;
     return 3;
+  } catch (const std::bad_alloc&) {
+    // Absurd requests should be refused up front with the key that asks for them; this
+    // is the last line for what slips through: a clear message, never a crash.
+    return fail("out of memory: the input asks for more than this machine can hold (a very long path, a tiny "
+                "feed or sampling time, a huge loop count?)");
+  } catch (const std::length_error& e) {
+    return fail(std::string("out of memory: the input asks for more elements than a container can hold (") +
+                e.what() + ")");
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file-system failure is located at the path it concerns.
+    std::string where = e.path1().empty() ? std::string() : e.path1().string() + ": ";
+    return fail(where + e.code().message());
+  } catch (const std::ios_base::failure& e) {
+    return fail(std::string("input/output error: ") + e.what());
   } catch (const std::exception& e) {
-    return fail(std::string("internal error: ") + e.what());
+    return fail(std::string("internal error: ") + e.what() +
+                " (a bug in contourlab-cli, not in your input; please report it with the input)");
+  } catch (...) {
+    return fail("internal error: an unknown exception (a bug in contourlab-cli; please report it with the input)");
   }
 }
