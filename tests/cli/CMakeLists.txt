@@ -2,14 +2,22 @@
 #   contourlab_cli_golden(NAME <name> ARGS <arg>... [EXIT <code>]
 #                         [STDOUT <golden file>] [STDERR <golden file>]
 #                         [FILES <out file> <golden file> ...] [ABSENT <out path>...]
-#                         [WORKDIR <dir>])
+#                         [WORKDIR <dir>] [BEFORE <dir>] [VALUES "FILE|KEY|EXPECTED|TOL" ...])
 # Golden paths are relative to the calling folder. In ARGS, @OUT@ is a fresh
 # empty folder for the case and @SRC@ the source tree. Run with
 #   CONTOURLAB_UPDATE_GOLDEN=1 ctest -R cli.<name>
-# to rewrite the golden files after a deliberate change (review the diff!).
+# to rewrite the golden files after a deliberate change (review the diff!); the
+# rewriting run fails on purpose, and any other value of the variable is an error.
+# BEFORE is a folder (relative to the calling folder) copied into @OUT@ before the run.
+# VALUES are numbers derived by hand (laws, paper values) checked with a tolerance by
+# cli_value_check (value_check.cpp): a golden file alone only repeats our own output.
 # ABSENT lists paths under @OUT@ that must not exist afterwards (no partial output).
+add_executable(cli_value_check value_check.cpp)
+target_link_libraries(cli_value_check PRIVATE nlohmann_json::nlohmann_json)
+contourlab_warnings(cli_value_check)
+
 function(contourlab_cli_golden)
-  cmake_parse_arguments(G "" "NAME;EXIT;STDOUT;STDERR;WORKDIR" "ARGS;FILES;ABSENT" ${ARGN})
+  cmake_parse_arguments(G "" "NAME;EXIT;STDOUT;STDERR;WORKDIR;BEFORE" "ARGS;FILES;ABSENT;VALUES" ${ARGN})
   if(NOT DEFINED G_EXIT)
     set(G_EXIT 0)
   endif()
@@ -37,6 +45,11 @@ function(contourlab_cli_golden)
   string(REPLACE ";" "\\;" args_esc "${G_ARGS}")
   string(REPLACE ";" "\\;" files_esc "${files_abs}")
   string(REPLACE ";" "\\;" absent_esc "${G_ABSENT}")
+  string(REPLACE ";" "\\;" values_esc "${G_VALUES}")
+  set(before_abs "")
+  if(G_BEFORE)
+    set(before_abs "${CMAKE_CURRENT_SOURCE_DIR}/${G_BEFORE}")
+  endif()
   add_test(NAME cli.${G_NAME}
     COMMAND ${CMAKE_COMMAND}
       -DCLI=$<TARGET_FILE:contourlab-cli>
@@ -49,6 +62,9 @@ function(contourlab_cli_golden)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${G_NAME}
       -DSRC=${PROJECT_SOURCE_DIR}
       -DWORKDIR=${G_WORKDIR}
+      -DBEFORE=${before_abs}
+      -DVALUES=${values_esc}
+      -DCHECKER=$<TARGET_FILE:cli_value_check>
       -P ${PROJECT_SOURCE_DIR}/tests/cli/run_golden.cmake)
   set_tests_properties(cli.${G_NAME} PROPERTIES LABELS cli)
 endfunction()

@@ -1,8 +1,26 @@
 cmake_minimum_required(VERSION 3.25)
 # Runs one contourlab-cli case and compares exit code, stdout, stderr and output
 # files with golden files (see tests/cli/CMakeLists.txt).
+# CONTOURLAB_UPDATE_GOLDEN=1 rewrites the golden files and then fails the test, so an
+# update is never a green run; any other non-empty value is a mistake.
+set(update FALSE)
+if(DEFINED ENV{CONTOURLAB_UPDATE_GOLDEN} AND NOT "$ENV{CONTOURLAB_UPDATE_GOLDEN}" STREQUAL "")
+  if("$ENV{CONTOURLAB_UPDATE_GOLDEN}" STREQUAL "1")
+    set(update TRUE)
+  else()
+    message(FATAL_ERROR "CONTOURLAB_UPDATE_GOLDEN='$ENV{CONTOURLAB_UPDATE_GOLDEN}': set it to 1 to rewrite "
+                        "the golden files, or unset it")
+  endif()
+endif()
+set(rewritten "")
+
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
+# BEFORE: a folder whose contents are copied into @OUT@ first (earlier results, a file
+# where a folder is expected, ...).
+if(BEFORE)
+  file(COPY "${BEFORE}/" DESTINATION "${OUT}")
+endif()
 set(argv "")
 foreach(a IN LISTS ARGS)
   string(REPLACE "@OUT@" "${OUT}" a "${a}")
@@ -12,6 +30,7 @@ endforeach()
 execute_process(COMMAND "${CLI}" ${argv}
   WORKING_DIRECTORY "${WORKDIR}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+file(WRITE "${OUT}.stdout" "${out}")
 set(failed FALSE)
 if(NOT "${rc}" STREQUAL "${EXPECT_EXIT}")
   message(SEND_ERROR "exit code ${rc}, expected ${EXPECT_EXIT}\nstdout:\n${out}\nstderr:\n${err}")
@@ -22,8 +41,9 @@ function(compare_text what actual golden)
   # Paths of this machine are replaced so golden files hold relative names.
   string(REPLACE "${OUT}" "@OUT@" actual "${actual}")
   string(REPLACE "${SRC}" "@SRC@" actual "${actual}")
-  if(DEFINED ENV{CONTOURLAB_UPDATE_GOLDEN})
+  if(update)
     file(WRITE "${golden}" "${actual}")
+    set(rewritten "${rewritten} ${golden}" PARENT_SCOPE)
     return()
   endif()
   if(NOT EXISTS "${golden}")
@@ -57,8 +77,44 @@ foreach(pair IN LISTS FILES)
   endif()
 endforeach()
 
+# Writing a folder goes through hidden siblings (.NAME.tmp-*, .NAME.old-*): none may stay.
+get_filename_component(out_parent "${OUT}" DIRECTORY)
+get_filename_component(out_name "${OUT}" NAME)
+file(GLOB leftovers LIST_DIRECTORIES true "${OUT}/.*.tmp-*" "${OUT}/.*.old-*" "${OUT}/*/.*.tmp-*"
+     "${OUT}/*/.*.old-*" "${out_parent}/.${out_name}.tmp-*" "${out_parent}/.${out_name}.old-*")
+if(leftovers)
+  message(SEND_ERROR "temporary folders left behind: ${leftovers}")
+endif()
+
 foreach(rel IN LISTS ABSENT)
   if(EXISTS "${OUT}/${rel}")
     message(SEND_ERROR "${rel} exists but must not (partial output left behind)")
   endif()
 endforeach()
+
+# VALUES: "FILE|KEY|EXPECTED|REL_TOL" entries, numbers derived by hand (see
+# value_check.cpp); FILE is relative to @OUT@, or "stdout".
+foreach(v IN LISTS VALUES)
+  string(REPLACE "|" ";" parts "${v}")
+  list(GET parts 0 vf)
+  list(GET parts 1 vk)
+  list(GET parts 2 ve)
+  list(GET parts 3 vt)
+  if(vf STREQUAL "stdout")
+    set(vpath "${OUT}.stdout")
+  else()
+    set(vpath "${OUT}/${vf}")
+  endif()
+  execute_process(COMMAND "${CHECKER}" "${vpath}" "${vk}" "${ve}" "${vt}"
+    RESULT_VARIABLE vrc OUTPUT_VARIABLE vout ERROR_VARIABLE verr)
+  if(NOT vrc EQUAL 0)
+    message(SEND_ERROR "hand-derived value: ${vout}${verr}")
+  else()
+    message(STATUS "${vout}")
+  endif()
+endforeach()
+
+if(update)
+  message(SEND_ERROR "golden files rewritten:${rewritten}\nreview the diff, then run the tests again "
+                     "without CONTOURLAB_UPDATE_GOLDEN")
+endif()
