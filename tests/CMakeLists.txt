@@ -19,6 +19,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(arch)
 if(CONTOURLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
