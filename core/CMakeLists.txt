@@ -1,11 +1,12 @@
 # The engine: C++20 + Eigen, no Qt. One static library per area (cl_<area>), so
 # each area builds and tests on its own; contourlab_core links them all.
 #
-# Area dependencies (no cycles):
+# Area dependencies (no cycles; docs/architecture.md has the table):
 #   util <- geometry <- gcode
 #   util <- plant, cutting
 #   geometry <- motion, estimate <- control
-#   everything <- io, sim
+#   geometry <- analysis (circle fit, ballbar figures)
+#   everything above <- sim <- io <- study
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -16,7 +17,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control sim io)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()

@@ -26,7 +26,7 @@ add_library(contourlab_widgets STATIC
   panels/control_panel.h panels/control_panel.cpp panels/results_panel.h panels/results_panel.cpp
   panels/cutting_panel.h panels/cutting_panel.cpp
   plots/plot_widget.h plots/plot_widget.cpp plots/thinning.h plots/thinning.cpp
-  plots/palette.h plots/palette.cpp plots/ballbar.h plots/ballbar.cpp
+  plots/palette.h plots/palette.cpp plots/ballbar.h
   plots/xy_plot.h plots/xy_plot.cpp plots/polar_plot.h plots/polar_plot.cpp
   plots/series_plot.h plots/series_plot.cpp plots/learning_plot.h plots/learning_plot.cpp
   export/result_export.h export/result_export.cpp

@@ -11,6 +11,4 @@ contourlab_area(cl_control
     vgccc.cpp
     cec.cpp
   DEPS cl_estimate cl_util)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/neuro/CMakeLists.txt)
-  add_subdirectory(neuro)
-endif()
+add_subdirectory(neuro)

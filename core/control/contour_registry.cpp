@@ -3,12 +3,8 @@
 #include "control/cec.h"
 #include "control/contour_controller.h"
 #include "control/vgccc.h"
-// The neuro-contouring controller (seed 000) lives in control/neuro and is listed
-// here once its files are in the tree.
-#if __has_include("control/neuro/neuro_entry.h")
+// The neuro-contouring controller (seed 000) lives in control/neuro.
 #include "control/neuro/neuro_entry.h"
-#define CONTOURLAB_HAS_NEURO 1
-#endif
 
 namespace cl {
 
@@ -46,9 +42,7 @@ const std::vector<ContourControllerEntry>& contourControllerTable() {
       {&cccDesc(), &makeCcc},
       {&vgcccDesc(), &makeVgccc},
       {&cecDesc(), &makeCec},
-#ifdef CONTOURLAB_HAS_NEURO
       neuroControllerEntry(),
-#endif
   };
   return table;
 }

@@ -1,49 +1,16 @@
-// Ballbar-style evaluation of a circular run (ISO 230-4 style figures): radial
-// deviation of the tool from the nominal circle against the angle, the circular
-// deviation about the least-squares circle, and the radial range about the
-// nominal centre. No Qt: the polar plot draws what this computes.
+// The ballbar figures moved to the core (core/analysis/circle_fit.h); the names
+// stay available to the widgets under cl::gui.
 #pragma once
 
-#include <optional>
-#include <vector>
-
-#include "geometry/curve.h"
-#include "util/json_doc.h"
+#include "analysis/circle_fit.h"
 
 namespace cl::gui {
 
-struct Circle2 {
-  double cx = 0, cy = 0, r = 0;
-};
-
-// Least-squares circle through the points (algebraic fit, Kasa: minimises
-// sum (x^2 + y^2 + D x + E y + F)^2, which for points near a circle gives the
-// same centre as the geometric fit to first order). nullopt for fewer than 3
-// points or collinear points.
-std::optional<Circle2> fitCircle(const double* x, const double* y, std::size_t n);
-
-// The nominal circle of a path: the centre and radius of a "circle" or "arc"
-// path object, otherwise a least-squares circle through the drawn reference when
-// the path really is one (every point within 1e-6 R of it and at least a
-// quarter turn covered: G-code arcs, NURBS circles). nullopt for other paths.
-std::optional<Circle2> nominalCircle(const Json& path, const std::vector<geo::Vec3>& reference);
-
-struct BallbarFigures {
-  Circle2 nominal;
-  Circle2 lsq;                     // least-squares circle of the tool positions
-  double radialDevMax = 0;         // F_max: largest |P - c| - R about the nominal circle, mm
-  double radialDevMin = 0;         // F_min: smallest (most negative) one, mm
-  double radialRange = 0;          // F_max - F_min, mm
-  double circularDeviation = 0;    // G: max - min of |P - c_lsq|, mm
-  double centreOffset = 0;         // |c_lsq - c|, mm
-};
-
-struct BallbarData {
-  std::vector<double> angleDeg;   // of each sample about the nominal centre, [0, 360)
-  std::vector<double> deviation;  // |P - c| - R, mm
-  BallbarFigures fig;
-};
-
-BallbarData ballbar(const Circle2& nominal, const double* x, const double* y, std::size_t n);
+using analysis::BallbarData;
+using analysis::BallbarFigures;
+using analysis::Circle2;
+using analysis::ballbar;
+using analysis::fitCircle;
+using analysis::nominalCircle;
 
 }  // namespace cl::gui

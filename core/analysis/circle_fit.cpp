@@ -1,4 +1,4 @@
-#include "plots/ballbar.h"
+#include "analysis/circle_fit.h"
 
 #include <Eigen/Dense>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace cl::gui {
+namespace cl::analysis {
 
 std::optional<Circle2> fitCircle(const double* x, const double* y, std::size_t n) {
   if (n < 3) return std::nullopt;
@@ -107,4 +107,4 @@ BallbarData ballbar(const Circle2& nominal, const double* x, const double* y, st
   return out;
 }
 
-}  // namespace cl::gui
+}  // namespace cl::analysis

@@ -1,0 +1,6 @@
+# Analysis of finished runs (issue 11.5, issue 14): circle fit and ISO 230-4
+# ballbar figures. Below sim (needs only geometry), so that the GUI, the CLI and
+# reports can use them without Qt.
+contourlab_area(cl_analysis
+  SOURCES circle_fit.cpp
+  DEPS cl_geometry cl_util)
