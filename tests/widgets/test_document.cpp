@@ -2,6 +2,8 @@
 // model type changes, starter paths for every drawable type, file rebasing.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "document/rebase.h"
 #include "document/scenario_document.h"
 #include "geometry/path_json.h"
@@ -82,7 +84,19 @@ TEST(Document, StarterPathsOfEveryGeometricTypeBuild) {
     if (d->type == "gcode" || d->type == "dxf" || d->type == "csv") continue;
     Scenario s = test::defaultScenario().scenario;
     s.path = starterPath(d->type, current);
-    EXPECT_NO_THROW(buildScenarioPath(s)) << d->type << ": " << s.path.dump();
+    EXPECT_EQ(s.path.value("type", std::string()), d->type);
+    std::unique_ptr<geo::Curve> c;
+    ASSERT_NO_THROW(c = buildScenarioPath(s)) << d->type << ": " << s.path.dump();
+    ASSERT_TRUE(c) << d->type;
+    // Each starter builds a curve of its own type, not a fallback of another one
+    // (a circle is a full arc of the circle's radius).
+    const std::string kind(c->kind());
+    if (d->type == "circle") {
+      EXPECT_EQ(kind, "arc");
+      EXPECT_NEAR(c->length(), 2 * std::numbers::pi * 4, 1e-9);
+    } else {
+      EXPECT_EQ(kind, d->type) << s.path.dump();
+    }
   }
 }
 

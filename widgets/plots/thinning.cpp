@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cl::gui {
 
@@ -74,6 +75,80 @@ void thinXY(const double* x, const double* y, std::size_t n, double pxPerUnitX, 
   if (n > 1) {
     outX.push_back(x[n - 1]);
     outY.push_back(y[n - 1]);
+  }
+}
+
+void thinXYOverdraw(const double* x, const double* y, std::size_t n, double ppu, double tolPx, double x0,
+                    double x1, double y0, double y1, std::vector<unsigned>& cells, QVector<double>& outX,
+                    QVector<double>& outY) {
+  outX.clear();
+  outY.clear();
+  if (n == 0) return;
+  ppu = std::fabs(ppu);
+  const double wd = std::ceil((x1 - x0) * ppu) + 2, hd = std::ceil((y1 - y0) * ppu) + 2;
+  // A grid larger than a big screen (or no valid range) is not worth it.
+  if (!(ppu > 0) || !(wd > 0) || !(hd > 0) || wd * hd > 16e6) return thinXY(x, y, n, ppu, ppu, tolPx, outX, outY);
+  const long w = static_cast<long>(wd), h = static_cast<long>(hd);
+  constexpr unsigned kFree = std::numeric_limits<unsigned>::max();
+  cells.assign(static_cast<std::size_t>(w * h), kFree);
+  // A step's own neighbours cover its first pixels: only what was covered at
+  // least this many steps before counts as drawn already.
+  constexpr unsigned kRecent = 6;
+  auto cellOf = [&](double px, double py) -> long {
+    const long cx = static_cast<long>(std::floor((px - x0) * ppu)) + 1, cy = static_cast<long>(std::floor((py - y0) * ppu)) + 1;
+    return cx < 0 || cy < 0 || cx >= w || cy >= h ? -1 : cy * w + cx;
+  };
+  const double tol2 = tolPx * tolPx;
+  outX.push_back(x[0]);
+  outY.push_back(y[0]);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::size_t last = 0;
+  bool drawing = true;
+  unsigned step = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const double dx = (x[k] - x[last]) * ppu, dy = (y[k] - y[last]) * ppu;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 <= tol2 && k + 1 < n) continue;
+    ++step;
+    // The step's pixels, one sample per pixel of length: all covered long ago?
+    const int m = std::max(1, static_cast<int>(std::ceil(std::sqrt(d2))));
+    bool old = true;
+    for (int i = 0; i <= m; ++i) {
+      const double t = static_cast<double>(i) / m;
+      const long c = cellOf(x[last] + t * (x[k] - x[last]), y[last] + t * (y[k] - y[last]));
+      if (c < 0) {
+        old = false;
+        continue;
+      }
+      unsigned& s = cells[static_cast<std::size_t>(c)];
+      if (s == kFree) {
+        s = step;
+        old = false;
+      } else if (step - s < kRecent) {
+        old = false;
+      }
+    }
+    if (old) {
+      if (drawing) {
+        outX.push_back(nan);
+        outY.push_back(nan);
+        drawing = false;
+      }
+    } else {
+      if (!drawing) {
+        outX.push_back(x[last]);
+        outY.push_back(y[last]);
+        drawing = true;
+      }
+      outX.push_back(x[k]);
+      outY.push_back(y[k]);
+    }
+    last = k;
+  }
+  // No trailing break.
+  if (!outX.isEmpty() && std::isnan(outX.back())) {
+    outX.removeLast();
+    outY.removeLast();
   }
 }
 

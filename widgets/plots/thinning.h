@@ -6,6 +6,7 @@
 #include <QVector>
 
 #include <cstddef>
+#include <vector>
 
 namespace cl::gui {
 
@@ -22,5 +23,16 @@ void thinMinMax(const double* x, const double* y, std::size_t n, double x0, doub
 // a kept point, i.e. below what the screen resolves.
 void thinXY(const double* x, const double* y, std::size_t n, double pxPerUnitX, double pxPerUnitY, double tolPx,
             QVector<double>& outX, QVector<double>& outY);
+
+// A curve that runs over itself (a circle of 20 turns, a pocket's passes): as
+// thinXY, and a step whose every pixel an earlier part of the curve (at least a
+// few steps back) already covered is not drawn again; the curve breaks there (a
+// NaN pair) and starts again where it leaves the covered pixels. Pixels are cells
+// of 1 / pxPerUnit on a grid over [x0, x1] x [y0, y1] (the visible range); outside
+// it nothing is dropped for overdraw. `cells` is a buffer kept by the caller
+// between calls (no allocation per call once it is large enough).
+void thinXYOverdraw(const double* x, const double* y, std::size_t n, double pxPerUnit, double tolPx, double x0,
+                    double x1, double y0, double y1, std::vector<unsigned>& cells, QVector<double>& outX,
+                    QVector<double>& outY);
 
 }  // namespace cl::gui
