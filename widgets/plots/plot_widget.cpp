@@ -1,12 +1,15 @@
 #include "plots/plot_widget.h"
 
+#include <QEvent>
 #include <QFileInfo>
+#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QVBoxLayout>
 
 #include <qcustomplot.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace cl::gui {
 
@@ -30,7 +33,7 @@ PlotWidget::PlotWidget(const QString& title, QWidget* parent) : QWidget(parent),
   // A range change we did not make ourselves is the user zooming or panning: keep
   // their view from then on, and re-thin the data to the new range.
   auto onRange = [this]() {
-    if (rebuilding_) return;
+    if (rebuilding_ || inAspect_) return;
     autoFit_ = false;
     requestReplot();
   };
@@ -38,6 +41,10 @@ PlotWidget::PlotWidget(const QString& title, QWidget* parent) : QWidget(parent),
   connect(plot_->yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, onRange);
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { fitView(); });
   connect(plot_, &QCustomPlot::mouseMove, this, &PlotWidget::onMouseMove);
+  // Equal scales are kept after every layout (a resize, a new legend row), before
+  // anything is drawn: QCustomPlot lays out, then we set the ranges, then it draws.
+  connect(plot_, &QCustomPlot::afterLayout, this, &PlotWidget::keepAspectAfterLayout);
+  plot_->installEventFilter(this);
 
   // Crosshair and readout on the buffered overlay layer: moving the mouse redraws
   // only that layer, never the (possibly long) traces.
@@ -72,7 +79,29 @@ PlotWidget::PlotWidget(const QString& title, QWidget* parent) : QWidget(parent),
   message_->setColor(QColor(90, 90, 90));
   message_->setVisible(false);
   message_->setSelectable(false);
+
+  stale_ = new QCPItemText(plot_);
+  stale_->setLayer(overlay);
+  stale_->position->setType(QCPItemPosition::ptAxisRectRatio);
+  stale_->position->setCoords(0.5, 0.0);
+  stale_->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+  stale_->setPadding(QMargins(8, 3, 8, 3));
+  stale_->setBrush(QColor(255, 236, 236, 235));
+  stale_->setPen(QPen(QColor(176, 0, 32)));
+  stale_->setColor(QColor(176, 0, 32));
+  stale_->setFont(QFont(font().family(), 10, QFont::Bold));
+  stale_->setVisible(false);
+  stale_->setSelectable(false);
 }
+
+void PlotWidget::setStaleNote(const QString& text) {
+  if (text == stale_->text() && stale_->visible() == (!text.isEmpty() && helpersOn_)) return;
+  stale_->setText(text);
+  stale_->setVisible(!text.isEmpty() && helpersOn_);
+  plot_->layer("overlay")->replot();
+}
+
+QString PlotWidget::staleNote() const { return stale_->visible() ? stale_->text() : QString(); }
 
 PlotWidget::~PlotWidget() = default;
 
@@ -119,7 +148,43 @@ int PlotWidget::plottedPoints() const {
   return n;
 }
 
+bool PlotWidget::eventFilter(QObject* o, QEvent* e) {
+  if (o == plot_ && e->type() == QEvent::Leave) hideCrosshair();
+  return QWidget::eventFilter(o, e);
+}
+
+void PlotWidget::hideCrosshair() {
+  if (!readout_->visible() && !hLine_->visible()) return;
+  hLine_->setVisible(false);
+  vLine_->setVisible(false);
+  readout_->setVisible(false);
+  plot_->layer("overlay")->replot();
+}
+
+bool PlotWidget::crosshairVisible() const { return readout_->visible() || hLine_->visible(); }
+
+void PlotWidget::setScreenHelpersVisible(bool on) {
+  helpersOn_ = on;
+  stale_->setVisible(on && !stale_->text().isEmpty());
+  if (!on) {
+    hLine_->setVisible(false);
+    vLine_->setVisible(false);
+    readout_->setVisible(false);
+  }
+}
+
+double PlotWidget::pixelsPerUnitX() const {
+  const double r = plot_->xAxis->range().size();
+  return r > 0 ? plot_->axisRect()->width() / r : 0.0;
+}
+
+double PlotWidget::pixelsPerUnitY() const {
+  const double r = plot_->yAxis->range().size();
+  return r > 0 ? plot_->axisRect()->height() / r : 0.0;
+}
+
 void PlotWidget::onMouseMove(QMouseEvent* e) {
+  if (!helpersOn_) return;
   const QPointF pos = e->position();
   const bool inside = plot_->axisRect()->rect().contains(pos.toPoint());
   const double x = plot_->xAxis->pixelToCoord(pos.x());
@@ -140,9 +205,18 @@ void PlotWidget::onMouseMove(QMouseEvent* e) {
 }
 
 double PlotWidget::applyEqualAspect(bool fit, double x0, double x1, double y0, double y1) {
+  box_[0] = x0;
+  box_[1] = x1;
+  box_[2] = y0;
+  box_[3] = y1;
+  rebuildRect_ = plot_->axisRect()->rect().size();
+  return setAspectRanges(fit);
+}
+
+double PlotWidget::setAspectRanges(bool fit) {
   const QRect rect = plot_->axisRect()->rect();
-  aspectRect_ = rect.size();
   const double w = std::max(rect.width(), 50), h = std::max(rect.height(), 50);
+  const double x0 = box_[0], x1 = box_[1], y0 = box_[2], y1 = box_[3];
   const bool valid = x1 >= x0 && y1 >= y0;
   double cx, cy, upp;
   if (fit && valid) {
@@ -153,14 +227,43 @@ double PlotWidget::applyEqualAspect(bool fit, double x0, double x1, double y0, d
   } else {
     cx = plot_->xAxis->range().center();
     cy = plot_->yAxis->range().center();
-    upp = plot_->xAxis->range().size() / w;
+    // The same layout: the user's zoom (x decides); a new one (a resize): the
+    // scale that was shown, so the drawing keeps its size on screen.
+    upp = rect.size() == aspectRect_ || !(upp_ > 0) ? plot_->xAxis->range().size() / w : upp_;
   }
+  aspectRect_ = rect.size();
+  upp_ = upp;
   plot_->xAxis->setRange(cx - upp * w / 2, cx + upp * w / 2);
   plot_->yAxis->setRange(cy - upp * h / 2, cy + upp * h / 2);
   return 1.0 / upp;
 }
 
-bool PlotWidget::axisRectChanged() const { return plot_->axisRect()->rect().size() != aspectRect_; }
+void PlotWidget::keepAspectAfterLayout() {
+  if (!equalAspect_ || inAspect_) return;
+  inAspect_ = true;
+  // New ranges give new tick labels, whose widths move the axis rect: lay out
+  // again until the rect stays put (one more pass in practice).
+  for (int i = 0; i < 3; ++i) {
+    const QSize before = plot_->axisRect()->rect().size();
+    const double upp = plot_->xAxis->range().size() / std::max(before.width(), 50);
+    const double uppY = plot_->yAxis->range().size() / std::max(before.height(), 50);
+    if (before == aspectRect_ && std::fabs(upp - uppY) <= 1e-9 * std::max(upp, uppY)) break;
+    setAspectRanges(autoFit_);
+    plot_->plotLayout()->update(QCPLayoutElement::upPreparation);
+    plot_->plotLayout()->update(QCPLayoutElement::upMargins);
+    plot_->plotLayout()->update(QCPLayoutElement::upLayout);
+  }
+  inAspect_ = false;
+}
+
+bool PlotWidget::axisRectChanged() const { return plot_->axisRect()->rect().size() != rebuildRect_; }
+
+void PlotWidget::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  // QCustomPlot redraws at the new size at once (equal scales kept after its
+  // layout); the data are thinned again for the new pixel size on the timer.
+  if (isVisible()) requestReplot();
+}
 
 void PlotWidget::showEvent(QShowEvent* e) {
   QWidget::showEvent(e);
@@ -204,6 +307,7 @@ void PlotWidget::doReplot() {
 }
 
 QImage PlotWidget::renderImage(const QSize& size) {
+  const HelperGuard noHelpers(this);
   const QSize old = plot_->size();
   layOutAt(size);
   QImage img = plot_->toPixmap(size.width(), size.height()).toImage();
@@ -212,6 +316,7 @@ QImage PlotWidget::renderImage(const QSize& size) {
 }
 
 void PlotWidget::paintOn(QCPPainter* painter, const QSize& size) {
+  const HelperGuard noHelpers(this);
   const QSize old = plot_->size();
   layOutAt(size);
   // As QCustomPlot's own PDF export: no pixmap caching, and hairlines become real
@@ -240,14 +345,35 @@ bool PlotWidget::exportTo(const QString& file, const ImageExport& opt, QString* 
   if (opt.width < 16 || opt.height < 16 || opt.width > 20000 || opt.height > 20000)
     return fail(QString("image size %1 x %2 is outside 16 ... 20000 pixels").arg(opt.width).arg(opt.height));
   if (opt.dpi < 24 || opt.dpi > 2400) return fail(QString("%1 dpi is outside 24 ... 2400").arg(opt.dpi));
-  // Lay the plot out at the export size so ticks and thinning match the file.
+  const HelperGuard noHelpers(this);
+  // Lay the plot out at the export size so ticks and thinning match the file. A
+  // PNG is exactly width x height pixels: the dpi scales what is drawn (text and
+  // lines dpi/96 times larger on a layout dpi/96 times smaller), not the image.
+  const double scale = opt.format == ImageFormat::Png ? opt.dpi / 96.0 : 1.0;
+  const QSize layout(static_cast<int>(std::ceil(opt.width / scale - 1e-9)),
+                     static_cast<int>(std::ceil(opt.height / scale - 1e-9)));
   const QSize old = plot_->size();
-  layOutAt(QSize(opt.width, opt.height));
+  layOutAt(layout);
   bool ok = false;
   switch (opt.format) {
-    case ImageFormat::Png:
-      ok = plot_->savePng(file, opt.width, opt.height, opt.dpi / 96.0, -1, opt.dpi);
+    case ImageFormat::Png: {
+      QImage img(opt.width, opt.height, QImage::Format_ARGB32);
+      img.fill(Qt::white);
+      const int dpm = static_cast<int>(std::lround(opt.dpi / 0.0254));
+      img.setDotsPerMeterX(dpm);
+      img.setDotsPerMeterY(dpm);
+      {
+        QCPPainter painter(&img);
+        // As QCustomPlot's own raster export: hairlines scale with the drawing.
+        if (scale > 1.0) painter.setMode(QCPPainter::pmNonCosmetic);
+        painter.scale(scale, scale);
+        plot_->toPainter(&painter, layout.width(), layout.height());
+      }
+      // Written to a temporary file and renamed: a failed export leaves nothing.
+      QSaveFile f(file);
+      ok = f.open(QIODevice::WriteOnly) && img.save(&f, "PNG") && f.commit();
       break;
+    }
     case ImageFormat::Pdf:
       ok = plot_->savePdf(file, opt.width, opt.height, QCP::epNoCosmetic, "ContourLab", title_);
       break;

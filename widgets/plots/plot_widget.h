@@ -58,6 +58,19 @@ class PlotWidget : public QWidget {
   bool autoFit() const { return autoFit_; }
   void fitView();
   int replotCount() const { return replots_; }
+  // Hides the crosshair and its readout (the mouse left, another result came).
+  void hideCrosshair();
+  bool crosshairVisible() const;
+  // A note across the top of the plot (empty: none): "stale: the last run was
+  // unstable, this is the last stable one". A screen helper, not in exports.
+  void setStaleNote(const QString& text);
+  QString staleNote() const;
+  // Whether x and y keep one scale (the XY and polar plots): kept on every layout,
+  // so a resize never turns a circle into an ellipse.
+  bool equalAspect() const { return equalAspect_; }
+  // Pixels per unit on x and on y at the current layout.
+  double pixelsPerUnitX() const;
+  double pixelsPerUnitY() const;
   // For tests: the number of points handed to QCustomPlot in the last rebuild.
   virtual int plottedPoints() const;
 
@@ -75,7 +88,14 @@ class PlotWidget : public QWidget {
   virtual bool needsSecondPass() { return false; }
   // Crosshair text at plot coordinates (x, y); empty hides the readout.
   virtual QString readout(double x, double y) const;
+  // Screen helpers (the crosshair, a drawing's control points) are hidden while a
+  // file or report is drawn: exports show data only.
+  virtual void setScreenHelpersVisible(bool on);
   void showEvent(QShowEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  bool eventFilter(QObject* o, QEvent* e) override;
+  // Keeps equal scales on every layout (the constructor of an XY-like plot).
+  void setEqualAspect(bool on) { equalAspect_ = on; }
   // Sets up fonts, grid and legend the same way in every plot.
   void styleAxes(const QString& xLabel, const QString& yLabel);
   // Shows a message in the middle of the plot (empty = none): "no data", "needs a circle".
@@ -89,6 +109,8 @@ class PlotWidget : public QWidget {
   // Returns pixels per unit; remembers the axis rect size for needsSecondPass().
   double applyEqualAspect(bool fit, double x0, double x1, double y0, double y1);
   bool axisRectChanged() const;
+  // Whether screen helpers may show (false while exporting).
+  bool helpersVisible() const { return helpersOn_; }
   void layOutAt(const QSize& size);
 
   QCustomPlot* plot_ = nullptr;
@@ -96,6 +118,16 @@ class PlotWidget : public QWidget {
  private:
   void doReplot();
   void onMouseMove(QMouseEvent* e);
+  void keepAspectAfterLayout();
+  double setAspectRanges(bool fit);
+  // Hides the screen helpers for the lifetime of the guard (exports).
+  struct HelperGuard {
+    PlotWidget* w;
+    explicit HelperGuard(PlotWidget* p) : w(p) { w->setScreenHelpersVisible(false); }
+    ~HelperGuard() { w->setScreenHelpersVisible(true); }
+    HelperGuard(const HelperGuard&) = delete;
+    HelperGuard& operator=(const HelperGuard&) = delete;
+  };
 
   QString title_;
   QTimer timer_;
@@ -105,10 +137,19 @@ class PlotWidget : public QWidget {
   bool dirty_ = false;  // a replot was asked for while hidden
   int replots_ = 0;
   QSize aspectRect_;
+  QSize rebuildRect_;  // the axis rect the last rebuild thinned for
+  bool equalAspect_ = false;
+  bool inAspect_ = false;
+  // The data box of the last fit and the scale last applied (units per pixel), so
+  // a new layout keeps the fit (auto-fit) or the zoom and centre (user's view).
+  double box_[4] = {0, -1, 0, -1};
+  double upp_ = 0;
+  bool helpersOn_ = true;
   QCPItemStraightLine* hLine_ = nullptr;
   QCPItemStraightLine* vLine_ = nullptr;
   QCPItemText* readout_ = nullptr;
   QCPItemText* message_ = nullptr;
+  QCPItemText* stale_ = nullptr;
 };
 
 }  // namespace cl::gui

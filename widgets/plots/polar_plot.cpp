@@ -29,6 +29,7 @@ double niceCeil(double v) {
 }
 
 PolarPlot::PolarPlot(QWidget* parent) : PlotWidget("Polar (ballbar)", parent) {
+  setEqualAspect(true);
   styleAxes("", "");
   for (QCPAxis* ax : {plot_->xAxis, plot_->yAxis}) {
     ax->setVisible(false);
@@ -79,11 +80,13 @@ void PolarPlot::buildGrid() {
     t->setFont(QFont(font().family(), 9));
     t->setColor(QColor(90, 90, 90));
     t->setSelectable(false);
+    angleLabels_.push_back(t);
   }
 }
 
 void PolarPlot::setResult(const RunOutputPtr& out) {
   out_ = out;
+  hideCrosshair();
   data_.reset();
   px_.clear();
   py_.clear();
@@ -112,9 +115,19 @@ void PolarPlot::rebuild(bool fit) {
   // Ring labels, remade for the current division.
   for (int i = plot_->itemCount() - 1; i >= 0; --i)
     if (plot_->item(i)->property("ringLabel").toBool()) plot_->removeItem(i);
+  // Without a circle there is nothing to draw on the rings: no empty ring scale,
+  // the message says why.
+  const bool on = data_.has_value();
+  for (QCPCurve* c : rings_) c->setVisible(on);
+  for (QCPCurve* c : spokes_) c->setVisible(on);
+  for (QCPAbstractItem* t : angleLabels_) t->setVisible(on);
+  trace_->setVisible(on);
+  plot_->legend->setVisible(on);
   if (!data_) {
     trace_->data()->clear();
-    setMessage(out_ ? "The polar (ballbar) view needs a circle or arc path" : "no result yet");
+    setMessage(out_ ? "The path is not a circle: the polar (ballbar) view needs a circle or an arc\n"
+                      "(a G-code full circle or a NURBS circle counts)"
+                    : "no result yet");
     return;
   }
   setMessage(QString());

@@ -10,6 +10,7 @@
 #include "plots/plot_widget.h"
 #include "runner/run_types.h"
 
+class QCPAbstractItem;
 class QCPCurve;
 
 namespace cl::gui {
@@ -40,6 +41,7 @@ class PolarPlot : public PlotWidget {
   QCPCurve* zero_ = nullptr;
   std::vector<QCPCurve*> rings_;
   std::vector<QCPCurve*> spokes_;
+  std::vector<QCPAbstractItem*> angleLabels_;
 };
 
 // The smallest 1, 2 or 5 times a power of ten that is >= v (v > 0).

@@ -40,6 +40,7 @@ struct Box {
 }  // namespace
 
 XyPlot::XyPlot(QWidget* parent) : PlotWidget("XY path", parent) {
+  setEqualAspect(true);
   styleAxes("x [mm]", "y [mm]");
   ref_ = makeCurve(plot_, modelColor("reference"), 2.0, "reference");
   act_ = makeCurve(plot_, modelColor("actual"), 1.4, "actual");
@@ -81,9 +82,22 @@ double XyPlot::pixelsPerMm() const {
 
 void XyPlot::setResult(const RunOutputPtr& out) {
   // A different path (or the first result) is fitted anew; a re-tuned run of the
-  // same path keeps the user's zoom.
-  if (!out_ || !out || out_->scenario.path != out->scenario.path) fitView();
+  // same path keeps the user's zoom. While drawing, the path changes with every
+  // click and the view stays put, so the next click lands where it is aimed.
+  if (!drawMode_ && (!out_ || !out || out_->scenario.path != out->scenario.path)) fitView();
+  hideCrosshair();
   out_ = out;
+  refX_.clear();
+  refY_.clear();
+  if (out_) {
+    const auto& poly = out_->referencePolyline;
+    refX_.resize(poly.size());
+    refY_.resize(poly.size());
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      refX_[i] = poly[i].x();
+      refY_[i] = poly[i].y();
+    }
+  }
   updateMagnified();
   requestReplot();
 }
@@ -99,6 +113,7 @@ void XyPlot::setMagnification(double m) {
 
 void XyPlot::setShowKnots(bool on) {
   knots_ = on;
+  dataChanged_ = true;
   requestReplot();
 }
 
@@ -109,12 +124,17 @@ void XyPlot::setDrawing(const std::vector<QPointF>& points, int selected) {
 }
 
 void XyPlot::setDrawMode(bool on) {
+  if (on == drawMode_) return;
   drawMode_ = on;
+  // Drawing freezes the view: only Fit view (or double-click) moves it.
+  if (on) userChangedView();
+  requestReplot();
   plot_->setInteraction(QCP::iRangeDrag, !on);
   plot_->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
 void XyPlot::updateMagnified() {
+  dataChanged_ = true;
   if (!out_) {
     magX_.clear();
     magY_.clear();
@@ -133,22 +153,35 @@ void XyPlot::rebuild(bool fit) {
     for (const geo::Vec3& p : out_->referencePolyline) box.add(p.x(), p.y());
     for (std::size_t k = 0; k < magX_.size(); ++k) box.add(magX_[k], magY_[k]);
   }
-  for (const QPointF& p : drawPts_) box.add(p.x(), p.y());
+  // Control points are a screen helper of the drawing mode: shown (and fitted)
+  // only while drawing, never in an export.
+  const bool showDraw = drawMode_ && helpersVisible();
+  if (drawMode_)
+    for (const QPointF& p : drawPts_) box.add(p.x(), p.y());
+  drawCurve_->setVisible(showDraw);
+  selCurve_->setVisible(showDraw);
   setMessage(box.valid() ? QString() : (drawMode_ ? QString("click to add control points") : QString("no result yet")));
   const double ppu = applyEqualAspect(fit, box.x0, box.x1, box.y0, box.y1);
 
   QVector<double> tx, ty;
-  if (out_) {
-    const auto& poly = out_->referencePolyline;
-    std::vector<double> rx(poly.size()), ry(poly.size());
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      rx[i] = poly[i].x();
-      ry[i] = poly[i].y();
-    }
-    thinXY(rx.data(), ry.data(), rx.size(), ppu, ppu, 0.5, tx, ty);
+  if (!out_) {
+    ref_->data()->clear();
+    act_->data()->clear();
+    knotCurve_->data()->clear();
+  } else if (const QCPRange xr = plot_->xAxis->range(), yr = plot_->yAxis->range();
+             dataChanged_ || ppu != thinnedPpu_ || knots_ != thinnedKnots_ || xr.lower != thinnedRange_[0] ||
+             xr.upper != thinnedRange_[1] || yr.lower != thinnedRange_[2] || yr.upper != thinnedRange_[3]) {
+    // A run of many turns draws its circle many times over: each pixel once.
+    thinXYOverdraw(refX_.data(), refY_.data(), refX_.size(), ppu, 0.5, xr.lower, xr.upper, yr.lower, yr.upper, cells_,
+                   tx, ty);
     ref_->setData(tx, ty);
-    thinXY(magX_.data(), magY_.data(), magX_.size(), ppu, ppu, 0.5, tx, ty);
+    thinXYOverdraw(magX_.data(), magY_.data(), magX_.size(), ppu, 0.5, xr.lower, xr.upper, yr.lower, yr.upper, cells_,
+                   tx, ty);
     act_->setData(tx, ty);
+    thinnedRange_[0] = xr.lower;
+    thinnedRange_[1] = xr.upper;
+    thinnedRange_[2] = yr.lower;
+    thinnedRange_[3] = yr.upper;
     const Trace& tr = out_->result.trace;
     knotCurve_->setVisible(knots_);
     if (knots_) {
@@ -157,10 +190,9 @@ void XyPlot::rebuild(bool fit) {
     } else {
       knotCurve_->data()->clear();
     }
-  } else {
-    ref_->data()->clear();
-    act_->data()->clear();
-    knotCurve_->data()->clear();
+    thinnedPpu_ = ppu;
+    thinnedKnots_ = knots_;
+    dataChanged_ = false;
   }
   QVector<double> dx, dy, sx, sy;
   for (const QPointF& p : drawPts_) {
@@ -173,6 +205,12 @@ void XyPlot::rebuild(bool fit) {
     sy.push_back(drawPts_[selected_].y());
   }
   selCurve_->setData(sx, sy);
+}
+
+void XyPlot::setScreenHelpersVisible(bool on) {
+  PlotWidget::setScreenHelpersVisible(on);
+  drawCurve_->setVisible(on && drawMode_);
+  selCurve_->setVisible(on && drawMode_);
 }
 
 QString XyPlot::readout(double x, double y) const {

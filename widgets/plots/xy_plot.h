@@ -46,6 +46,7 @@ class XyPlot : public PlotWidget {
   void rebuild(bool fit) override;
   bool needsSecondPass() override;
   QString readout(double x, double y) const override;
+  void setScreenHelpersVisible(bool on) override;
 
  private:
   void updateMagnified();
@@ -55,6 +56,14 @@ class XyPlot : public PlotWidget {
   bool knots_ = false;
   bool drawMode_ = false;
   std::vector<double> magX_, magY_;  // every sample, magnified
+  std::vector<double> refX_, refY_;  // the reference polyline, once per result
+  // What the curves were last thinned for: a replot at the same scale of the same
+  // data (the second layout pass, a crosshair, a draw click) does not thin again.
+  double thinnedPpu_ = 0;
+  double thinnedRange_[4] = {0, 0, 0, 0};
+  std::vector<unsigned> cells_;  // thinXYOverdraw's pixel grid, reused
+  bool thinnedKnots_ = false;
+  bool dataChanged_ = true;
   std::vector<QPointF> drawPts_;
   int selected_ = -1;
   QCPCurve* ref_ = nullptr;
