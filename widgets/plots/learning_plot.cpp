@@ -33,11 +33,9 @@ LearningPlot::LearningPlot(QWidget* parent) : PlotWidget("Learning curve", paren
 
 void LearningPlot::setResult(const RunOutputPtr& out) {
   passes_ = out ? out->result.metrics.iterations : std::vector<PassMetrics>{};
-  double peak = 0;
-  for (const PassMetrics& p : passes_) peak = std::max(peak, p.contour.peak);
-  const LengthUnit u = lengthUnitFor(peak);
-  scale_ = u.scale;
-  unit_ = u.symbol;
+  hideCrosshair();
+  scale_ = kMicronsPerMm;
+  unit_ = kErrorUnit;
   plot_->yAxis->setLabel("peak contour error [" + unit_ + "]");
   if (!out) setMessage("no result yet");
   else if (passes_.size() < 2) setMessage("One pass only: set Passes above 1 (Control dock) to see learning");

@@ -21,13 +21,17 @@ SeriesPlot::SeriesPlot(const QString& title, QWidget* parent) : PlotWidget(title
 }
 
 void SeriesPlot::clear(const QString& message) {
+  hideCrosshair();
   x_.clear();
   series_.clear();
   setMessage(message);
   requestReplot();
 }
 
-void SeriesPlot::setSeries(std::vector<double> x, std::vector<Series> series, const QString& yLabel) {
+void SeriesPlot::setSeries(std::vector<double> x, std::vector<Series> series, const QString& yLabel,
+                           const QString& unit) {
+  hideCrosshair();
+  unit_ = unit;
   // A different time span (another path or feed) is fitted anew.
   const bool newSpan = x_.empty() || x.empty() || x_.back() != x.back();
   x_ = std::move(x);
@@ -91,13 +95,9 @@ QString SeriesPlot::readout(double x, double y) const {
   if (k > 0 && std::fabs(x_[k - 1] - x) < std::fabs(x_[k] - x)) --k;
   QString s = QString("t = %1 s").arg(x_[k], 0, 'f', 4);
   for (const Series& se : series_)
-    if (k < se.y.size()) s += QString("\n%1: %2").arg(se.name).arg(se.y[k], 0, 'g', 5);
+    if (k < se.y.size())
+      s += QString("\n%1: %2%3").arg(se.name).arg(se.y[k], 0, 'g', 5).arg(unit_.isEmpty() ? QString() : " " + unit_);
   return s;
-}
-
-LengthUnit lengthUnitFor(double peakMm) {
-  if (std::fabs(peakMm) < 0.5) return {1000.0, QString("µm")};
-  return {1.0, QString("mm")};
 }
 
 namespace {
@@ -108,12 +108,6 @@ std::vector<double> scaled(const std::vector<double>& v, double k) {
   return out;
 }
 
-double peakOf(const std::vector<double>& v) {
-  double p = 0;
-  for (double x : v) p = std::max(p, std::fabs(x));
-  return p;
-}
-
 const char* kAxisNames[3] = {"x", "y", "z"};
 
 }  // namespace
@@ -121,32 +115,27 @@ const char* kAxisNames[3] = {"x", "y", "z"};
 void ContourErrorPlot::setResult(const RunOutputPtr& out) {
   if (!out) return clear("no result yet");
   const Trace& tr = out->result.trace;
-  double peak = peakOf(tr.epsRealSigned);
-  for (const auto& m : tr.models) peak = std::max(peak, peakOf(m.eps));
-  const LengthUnit u = lengthUnitFor(peak);
+  const double k = kMicronsPerMm;
   std::vector<Series> s;
-  s.push_back({"real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, u.scale), Qt::SolidLine, 1.8,
+  s.push_back({"real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine, 1.8,
                true});
   const std::string& inLoop = out->scenario.estimator;
   if (inLoop != "none" && out->scenario.contourController.type != "none")
-    s.push_back({modelLabel(inLoop) + " (in the loop)", modelColor("control"), scaled(tr.epsControl, u.scale),
+    s.push_back({modelLabel(inLoop) + " (in the loop)", modelColor("control"), scaled(tr.epsControl, k),
                  Qt::DashLine, 1.3});
   for (const auto& m : tr.models)
-    s.push_back({modelLabel(m.name), modelColor(m.name), scaled(m.eps, u.scale), Qt::SolidLine, 1.2});
-  setSeries(tr.t, std::move(s), "contour error ε [" + u.symbol + "]");
+    s.push_back({modelLabel(m.name), modelColor(m.name), scaled(m.eps, k), Qt::SolidLine, 1.2});
+  setSeries(tr.t, std::move(s), QString("contour error ε [%1]").arg(kErrorUnit), kErrorUnit);
 }
 
 void TrackingPlot::setResult(const RunOutputPtr& out) {
   if (!out) return clear("no result yet");
   const Trace& tr = out->result.trace;
-  double peak = 0;
-  for (int a = 0; a < tr.naxes; ++a) peak = std::max(peak, peakOf(tr.err[a]));
-  const LengthUnit u = lengthUnitFor(peak);
   std::vector<Series> s;
   for (int a = 0; a < tr.naxes; ++a)
     s.push_back({QString("e_%1 = %1_ref - %1").arg(kAxisNames[a]), modelColor(kAxisNames[a]),
-                 scaled(tr.err[a], u.scale)});
-  setSeries(tr.t, std::move(s), "tracking error [" + u.symbol + "]");
+                 scaled(tr.err[a], kMicronsPerMm)});
+  setSeries(tr.t, std::move(s), QString("tracking error [%1]").arg(kErrorUnit), kErrorUnit);
 }
 
 void EffortPlot::setResult(const RunOutputPtr& out) {

@@ -30,7 +30,8 @@ class SeriesPlot : public PlotWidget {
  public:
   SeriesPlot(const QString& title, QWidget* parent = nullptr);
   // x: sample times (ascending), shared by all series.
-  void setSeries(std::vector<double> x, std::vector<Series> series, const QString& yLabel);
+  void setSeries(std::vector<double> x, std::vector<Series> series, const QString& yLabel,
+                 const QString& unit = QString());
   const std::vector<Series>& series() const { return series_; }
   void clear(const QString& message);
 
@@ -42,14 +43,13 @@ class SeriesPlot : public PlotWidget {
   std::vector<double> x_;
   std::vector<Series> series_;
   std::vector<QCPGraph*> graphs_;
+  QString unit_;  // of the y values, for the readout
 };
 
-// Picks mm or µm for a set of lengths in mm: µm below half a millimetre.
-struct LengthUnit {
-  double scale;    // multiply mm by this
-  QString symbol;  // "mm" or "µm"
-};
-LengthUnit lengthUnitFor(double peakMm);
+// One unit per quantity everywhere (plots, Results, 3-D colour bar, learning
+// curve, status line): contour and tracking errors in µm, whatever their size.
+inline constexpr double kMicronsPerMm = 1000.0;
+inline const char* const kErrorUnit = "µm";
 
 class ContourErrorPlot : public SeriesPlot {
   Q_OBJECT

@@ -138,7 +138,7 @@ struct PathView3D::Impl final : v3::GlHost {
   Preset preset = Preset::Isometric;
   bool cameraSet = false;
   bool autoFit = true;  // the camera is a fit, not the user's: refit when resized
-  bool micro = false;
+  bool micro = true;  // one unit for the contour error everywhere: µm
   bool glReady = false;
   int vw = 0, vh = 0;  // viewport in device pixels
   v3::CameraPose decimatedAt;

@@ -188,10 +188,12 @@ void View3DDisplayTest::micrometresChangesOnlyTheScalarBar() {
   view.resize(800, 600);
   view.setData(vt::helixData({}));
   view.setPreset(PathView3D::Preset::XZ);
-  const QImage mm = view.renderImage(QSize(800, 600));
-  view.setMicrometres(true);
+  // One unit for the contour error everywhere (issue 17): µm unless asked otherwise.
   QVERIFY(view.micrometres());
   const QImage um = view.renderImage(QSize(800, 600));
+  view.setMicrometres(false);
+  QVERIFY(!view.micrometres());
+  const QImage mm = view.renderImage(QSize(800, 600));
   keep(um, "helix_xz_um");
   QVERIFY(mm != um);
   // The path and the axes are where they were: the left half is unchanged.
