@@ -38,6 +38,8 @@ namespace {
 
 constexpr double kInk[3] = {0.12, 0.13, 0.18};       // text and axes
 constexpr double kGrid[3] = {0.78, 0.80, 0.84};      // grid lines
+// Shortest on-screen axis that gets tick labels (five labels of 13 px text).
+constexpr double kMinLabelPx = 110.0;
 constexpr double kReference[3] = {0.20, 0.20, 0.24}; // the programmed path
 constexpr double kBgBottom[3] = {1.0, 1.0, 1.0};
 constexpr double kBgTop[3] = {0.86, 0.89, 0.94};
@@ -238,7 +240,7 @@ struct Scene::Impl {
   vtkNew<vtkCamera> camera;
   std::vector<std::unique_ptr<ViewProps>> views;
   Bounds bounds{-1, 1, -1, 1, -1, 1};
-  bool micrometres = false;
+  bool micrometres = true;
   double errMax = 0.0;
 
   Impl() {
@@ -454,13 +456,22 @@ void Scene::prepareRender() {
     v->axes->SetXAxisVisibility(sx);
     v->axes->SetYAxisVisibility(sy);
     v->axes->SetZAxisVisibility(sz);
-    v->axes->SetXAxisLabelVisibility(sx);
-    v->axes->SetYAxisLabelVisibility(sy);
-    v->axes->SetZAxisLabelVisibility(sz);
+    // An axis foreshortened to a short stub (the Z axis of a helix seen from
+    // above) would stack its five labels into an unreadable pile: labels only on
+    // axes that are at least kMinLabelPx long on the screen.
+    const int* size = v->renderer->GetSize();
+    const double pxPerMm = std::max(size[1], 1) / (2.0 * std::max(d_->camera->GetParallelScale(), 1e-12));
+    bool labelled[3];
+    for (int k = 0; k < 3; ++k) {
+      const double along = std::sqrt(std::max(0.0, 1.0 - dir[k] * dir[k]));
+      labelled[k] = (b[2 * k + 1] - b[2 * k]) * along * pxPerMm >= kMinLabelPx;
+    }
+    v->axes->SetXAxisLabelVisibility(sx && labelled[0]);
+    v->axes->SetYAxisLabelVisibility(sy && labelled[1]);
+    v->axes->SetZAxisLabelVisibility(sz && labelled[2]);
     v->renderer->ResetCameraClippingRange(box);
     // The scalar bar keeps a fixed width in pixels at the right edge, so that its title
     // fits in narrow views too.
-    const int* size = v->renderer->GetSize();
     const double w = std::max(size[0], 1);
     const double s = std::max(1.0, size[1] / 1000.0);
     v->bar->GetPositionCoordinate()->SetValue(std::max(0.5, 1.0 - 160.0 * s / w), 0.10);
