@@ -17,7 +17,6 @@
 #include "plots/series_plot.h"
 #include "plots/xy_plot.h"
 #include "plots/learning_plot.h"
-#include "window/central_views.h"
 
 namespace cl::gui {
 
@@ -238,10 +237,11 @@ ReportTable metricsTable(const RunOutput& out) {
   return t;
 }
 
-Report runReport(const RunOutput& out, CentralViews& views) {
+Report runReport(const RunOutput& out, const ReportPlots& views, const QString& title) {
   Report r;
   const Scenario& s = out.scenario;
-  r.title = QString::fromStdString(s.name.empty() ? std::string("Untitled scenario") : s.name);
+  r.title = !title.isEmpty() ? title
+                             : QString::fromStdString(s.name.empty() ? std::string("Untitled scenario") : s.name);
   if (!s.description.empty()) r.paragraphs << QString::fromStdString(s.description);
   QString setup = QString("Estimator: %1. Contour controller: %2. %3 axes, %4 samples at T = %5 ms, %6 pass(es).")
                       .arg(modelLabel(s.estimator), modelLabel(s.contourController.type))
@@ -258,16 +258,17 @@ Report runReport(const RunOutput& out, CentralViews& views) {
   }
   r.tables.push_back(metricsTable(out));
 
-  r.figures.push_back({views.xy(), QString("XY path: reference and actual tool path, the contour error magnified "
+  if (views.xy)
+    r.figures.push_back({views.xy, QString("XY path: reference and actual tool path, the contour error magnified "
                                            "×%1 around the reference along the error vector.")
-                                       .arg(views.magnification(), 0, 'g', 4)});
-  r.figures.push_back({views.contour(), "Contour error against time: the real error and every compared estimate."});
-  if (views.polar()->data())
-    r.figures.push_back({views.polar(), "Polar (ballbar) view: radial deviation from the nominal circle against the "
+                                       .arg(views.xy->magnification(), 0, 'g', 4)});
+  r.figures.push_back({views.contour, "Contour error against time: the real error and every compared estimate."});
+  if (views.polar && views.polar->data())
+    r.figures.push_back({views.polar, "Polar (ballbar) view: radial deviation from the nominal circle against the "
                                         "angle, magnified, with the ISO 230-4 style figures.", 1.35});  // taller than wide: the figures box sits above the disk
-  r.figures.push_back({views.tracking(), "Tracking error of each axis against time."});
+  r.figures.push_back({views.tracking, "Tracking error of each axis against time."});
   if (out.result.metrics.iterations.size() > 1)
-    r.figures.push_back({views.learning(), "Learning curve: peak and ISE of the contour error after each pass."});
+    r.figures.push_back({views.learning, "Learning curve: peak and ISE of the contour error after each pass."});
   return r;
 }
 

@@ -14,8 +14,12 @@
 
 namespace cl::gui {
 
-class CentralViews;
+class ContourErrorPlot;
+class LearningPlot;
 class PlotWidget;
+class PolarPlot;
+class TrackingPlot;
+class XyPlot;
 
 struct ReportTable {
   QString caption;  // printed above the table as "Table N. caption"
@@ -48,10 +52,20 @@ bool writeReportPdf(const Report& report, const QString& file, QString* error = 
 // the paper's number and the ratio ours / paper.
 ReportTable metricsTable(const RunOutput& out);
 
-// The report of one run as the window shows it: the scenario's name and
-// description, the metrics table, and the plots that apply to it (XY magnified,
-// contour error, polar for circles, tracking errors, the learning curve when
-// there is more than one pass). The views must show `out`.
-Report runReport(const RunOutput& out, CentralViews& views);
+// The plots a run report draws, as the window shows them. The report takes the
+// plots, not the window: export/ sits below window/ in the dependency order.
+struct ReportPlots {
+  XyPlot* xy = nullptr;
+  PolarPlot* polar = nullptr;
+  ContourErrorPlot* contour = nullptr;
+  TrackingPlot* tracking = nullptr;
+  LearningPlot* learning = nullptr;
+};
+
+// The report of one run as the window shows it: its title (empty: the scenario's
+// name), the scenario's description, the metrics table, and the plots that apply
+// to it (XY magnified, contour error, polar for circles, tracking errors, the
+// learning curve when there is more than one pass). The plots must show `out`.
+Report runReport(const RunOutput& out, const ReportPlots& plots, const QString& title = QString());
 
 }  // namespace cl::gui

@@ -18,7 +18,7 @@ bool MainWindow::exportReport(const QString& file, QString* error) {
     if (error) *error = "no result to report yet";
     return false;
   }
-  return writeReportPdf(runReport(*out, *views_), file, error);
+  return writeReportPdf(runReport(*out, views_->reportPlots(), titleOf(out->scenario)), file, error);
 }
 
 void MainWindow::actExportReport() {
@@ -37,6 +37,7 @@ CompareDialog* MainWindow::showCompare() {
   // document's, whose path the comparison builds.
   const RunOutputPtr out = runner_->latest();
   Scenario base = out ? out->scenario : doc_->scenario();
+  base.name = titleOf(base).toStdString();  // names the path it has now
   std::shared_ptr<const geo::Curve> path = out ? out->path : nullptr;
   if (!compare_) compare_ = new CompareDialog(std::move(base), std::move(path), this);
   else if (!compare_->busy()) compare_->setBase(std::move(base), std::move(path));
