@@ -35,7 +35,7 @@ add_library(contourlab_widgets STATIC
   compare/compare_study.h compare/compare_study.cpp compare/compare_dialog.h compare/compare_dialog.cpp
   window/central_views.h window/central_views.cpp
   window/main_window.h window/main_window.cpp window/main_window_files.cpp
-  window/main_window_report.cpp
+  window/main_window_report.cpp window/scenario_title.h window/scenario_title.cpp
   window/presets.h window/presets.cpp window/session_store.h window/session_store.cpp
   window/run_status.h window/run_status.cpp window/screenshot.h window/screenshot.cpp
   window/app_setup.h window/app_setup.cpp

@@ -13,6 +13,9 @@ DrawModel::DrawModel(ScenarioDocument* doc, QObject* parent) : QObject(parent), 
     pts_.clear();
     z_.clear();
     selected_ = -1;
+    // A new document starts a new drawing of the first kind, unless its path is
+    // itself a drawing (then its kind).
+    kind_ = "polyline";
     syncFromDocument();
     emit pointsChanged();
   });

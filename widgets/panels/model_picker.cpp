@@ -43,11 +43,14 @@ ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& non
 const ModelDesc* ModelPicker::desc() const { return findModel(table_, type_); }
 
 void ModelPicker::setConfig(const std::string& type, const ParamValues& values) {
+  {
+    // Also when the type is unchanged: the combo may show a choice that did not
+    // happen (a file type whose file dialog was cancelled).
+    const QSignalBlocker b(combo_);
+    combo_->setCurrentIndex(combo_->findData(QString::fromStdString(type)));
+  }
   if (type != type_ || !form_) {
     type_ = type;
-    const QSignalBlocker b(combo_);
-    const int i = combo_->findData(QString::fromStdString(type));
-    combo_->setCurrentIndex(i);
     rebuildForm();
   }
   if (form_) form_->setValues(values);

@@ -109,12 +109,26 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   lay->addWidget(table_, 1);
 }
 
-void ResultsPanel::setResult(const RunOutputPtr& out) {
+void ResultsPanel::showHeader() {
+  QString h = QString("<b>%1</b><br>%2").arg(title_.toHtmlEscaped(), details_);
+  if (!stale_.isEmpty()) h = QString("<span style='color:#b00020'><b>%1</b></span><br>").arg(stale_.toHtmlEscaped()) + h;
+  header_->setText(h);
+  table_->setEnabled(stale_.isEmpty());  // greyed: not the document's result
+}
+
+QString ResultsPanel::headerText() const { return header_->text(); }
+
+void ResultsPanel::setStale(const QString& why) {
+  stale_ = why;
+  showHeader();
+}
+
+void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
   if (!out) return;
-  header_->setText(QString("<b>%1</b><br>%2 samples, simulated in %3 ms")
-                       .arg(qs(out->scenario.name).toHtmlEscaped())
-                       .arg(out->result.metrics.samples)
-                       .arg(out->simulateMs, 0, 'f', 1));
+  title_ = title.isEmpty() ? qs(out->scenario.name) : title;
+  details_ = QString("%1 samples, simulated in %2 ms").arg(out->result.metrics.samples).arg(out->simulateMs, 0, 'f', 1);
+  stale_.clear();
+  showHeader();
   const Json& paper = out->scenario.paper;
   const bool hasPaper = paper.is_object() && paper.contains("values");
   table_->setColumnHidden(2, !hasPaper);

@@ -31,11 +31,19 @@ class ResultsPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ResultsPanel(QWidget* parent = nullptr);
-  void setResult(const RunOutputPtr& out);
+  // title: the name to head the table with (empty: the scenario's name).
+  void setResult(const RunOutputPtr& out, const QString& title = QString());
+  // Marks the table as an older result than the document's (empty: not stale);
+  // the next result clears it.
+  void setStale(const QString& why);
+  QString headerText() const;
+  bool isStale() const { return !stale_.isEmpty(); }
   QTableWidget* table() const { return table_; }
 
  private:
+  void showHeader();
   QLabel* header_ = nullptr;
+  QString title_, details_, stale_;
   QLabel* paperNote_ = nullptr;
   QTableWidget* table_ = nullptr;
 };

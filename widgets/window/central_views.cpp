@@ -60,6 +60,12 @@ View3DData toView3D(const RunOutput& out) {
 CentralViews::CentralViews(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(0, 0, 0, 0);
+  banner_ = new QLabel(this);
+  banner_->setWordWrap(true);
+  banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  banner_->setContentsMargins(8, 4, 8, 4);
+  banner_->hide();
+  lay->addWidget(banner_);
   tabs_ = new QTabWidget(this);
   tabs_->setDocumentMode(true);
   lay->addWidget(tabs_);
@@ -68,15 +74,34 @@ CentralViews::CentralViews(QWidget* parent) : QWidget(parent) {
   tracking_ = new TrackingPlot(tabs_);
   effort_ = new EffortPlot(tabs_);
   learning_ = new LearningPlot(tabs_);
-  tabs_->addTab(makeXyPage(), "XY path");
-  tabs_->addTab(polar_, "Polar (ballbar)");
-  tabs_->addTab(contour_, "Contour error");
-  tabs_->addTab(tracking_, "Tracking error");
-  tabs_->addTab(effort_, "Control effort");
-  tabs_->addTab(learning_, "Learning curve");
-  tabs_->addTab(make3DPage(), "3-D");
-  connect(tabs_, &QTabWidget::currentChanged, this, [this]() {
-    if (viewName() == "3d") ensure3D();
+  // Short tab names, so that all seven fit beside the docks of a 1024 px window;
+  // the tooltip and the View menu give the full name.
+  const struct {
+    QWidget* page;
+    const char* tab;
+    const char* full;
+  } pages[] = {{makeXyPage(), "XY", "XY path"},
+               {polar_, "Polar", "Polar (ballbar)"},
+               {contour_, "Contour ε", "Contour error"},
+               {tracking_, "Tracking", "Tracking error"},
+               {effort_, "Effort", "Control effort"},
+               {learning_, "Learning", "Learning curve"},
+               {make3DPage(), "3-D", "3-D view"}};
+  for (const auto& p : pages) {
+    const int i = tabs_->addTab(p.page, p.tab);
+    tabs_->setTabToolTip(i, p.full);
+  }
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
+    if (viewName() == "3d") {
+      if (ensure3D() && pending3d_) {
+#ifdef CONTOURLAB_HAVE_VTK
+        static_cast<PathView3D*>(view3d_)->setData(toView3D(*shown3d_));
+#endif
+        pending3d_ = false;
+      }
+    } else {
+      deliver(i);
+    }
     emit viewChanged(viewName());
   });
 }
@@ -88,9 +113,12 @@ QWidget* CentralViews::makeXyPage() {
   auto* v = new QVBoxLayout(page);
   v->setContentsMargins(4, 4, 4, 0);
   auto* bar = new QHBoxLayout();
-  auto* label = new QLabel("Error magnification ×", page);
+  auto* label = new QLabel("Error ×", page);
+  label->setToolTip("Contour-error magnification M of the XY and 3-D views");
   magSlider_ = new QSlider(Qt::Horizontal, page);
   magSlider_->setRange(0, kMagSteps);
+  // Never a stub: a log scale over four decades needs room to be set by hand.
+  magSlider_->setMinimumWidth(140);
   magSlider_->setToolTip("The actual path is drawn at nearest + M (actual - nearest): only the contour "
                          "error is magnified, the reference keeps its true scale (log scale, 1 ... 10000)");
   magSpin_ = new QDoubleSpinBox(page);
@@ -151,6 +179,7 @@ bool CentralViews::ensure3D() {
   page3d_->layout()->addWidget(v);
   v->setMagnification(magnification());
   if (shown3d_) v->setData(toView3D(*shown3d_));
+  pending3d_ = false;
   return true;
 #else
   return false;
@@ -168,6 +197,8 @@ bool CentralViews::has3D() {
 QImage CentralViews::render3D(const QSize& size) {
 #ifdef CONTOURLAB_HAVE_VTK
   if (!ensure3D()) return QImage();
+  if (pending3d_ && shown3d_) static_cast<PathView3D*>(view3d_)->setData(toView3D(*shown3d_));
+  pending3d_ = false;
   return static_cast<PathView3D*>(view3d_)->renderImage(size);
 #else
   (void)size;
@@ -175,18 +206,81 @@ QImage CentralViews::render3D(const QSize& size) {
 #endif
 }
 
+void CentralViews::setStale(const QString& why) {
+  stale_ = why;
+  for (PlotWidget* p : std::initializer_list<PlotWidget*>{xy_, polar_, contour_, tracking_, effort_, learning_})
+    p->setStaleNote(why);
+}
+
+void CentralViews::setBanner(const QString& text, bool error) {
+  banner_->setText(text);
+  banner_->setStyleSheet(error ? "QLabel { background: #fdecee; color: #b00020; border-bottom: 1px solid #e3a1aa; }"
+                               : "QLabel { background: #fff8e1; color: #5d4300; border-bottom: 1px solid #e6d7a3; }");
+  banner_->setVisible(!text.isEmpty());
+}
+
+QString CentralViews::banner() const { return !banner_->isHidden() ? banner_->text() : QString(); }
+
+ReportPlots CentralViews::reportPlots() const {
+  deliverAll();
+  return {xy_, polar_, contour_, tracking_, learning_};
+}
+
 void CentralViews::setResult(const RunOutputPtr& out) {
-  xy_->setResult(out);
-  polar_->setResult(out);
-  contour_->setResult(out);
-  tracking_->setResult(out);
-  effort_->setResult(out);
-  learning_->setResult(out);
+  setStale(QString());
+  // Live tuning pays only for the view on screen: the other tabs take the result
+  // when they are shown (or exported), not on every edit.
+  latest_ = out;
+  for (bool& p : pending_) p = true;
+  deliver(tabs_->currentIndex());
 #ifdef CONTOURLAB_HAVE_VTK
   if (!out) return;
   shown3d_ = out;
-  if (view3d_) static_cast<PathView3D*>(view3d_)->setData(toView3D(*out));
+  pending3d_ = true;
+  if (view3d_ && viewName() == "3d") {
+    static_cast<PathView3D*>(view3d_)->setData(toView3D(*out));
+    pending3d_ = false;
+  }
 #endif
+}
+
+void CentralViews::deliver(int i) const {
+  if (i < 0 || i >= 6 || !pending_[i]) return;
+  pending_[i] = false;
+  switch (i) {
+    case 0: xy_->setResult(latest_); break;
+    case 1: polar_->setResult(latest_); break;
+    case 2: contour_->setResult(latest_); break;
+    case 3: tracking_->setResult(latest_); break;
+    case 4: effort_->setResult(latest_); break;
+    case 5: learning_->setResult(latest_); break;
+    default: break;
+  }
+}
+
+void CentralViews::deliverAll() const {
+  for (int i = 0; i < 6; ++i) deliver(i);
+}
+
+XyPlot* CentralViews::xy() const {
+  deliver(0);
+  return xy_;
+}
+PolarPlot* CentralViews::polar() const {
+  deliver(1);
+  return polar_;
+}
+ContourErrorPlot* CentralViews::contour() const {
+  deliver(2);
+  return contour_;
+}
+TrackingPlot* CentralViews::tracking() const {
+  deliver(3);
+  return tracking_;
+}
+LearningPlot* CentralViews::learning() const {
+  deliver(5);
+  return learning_;
 }
 
 QStringList CentralViews::viewNames() { return kViews; }
@@ -221,11 +315,13 @@ void CentralViews::setMagnification(double m) {
 double CentralViews::magnification() const { return xy_->magnification(); }
 
 std::vector<PlotWidget*> CentralViews::plots() const {
+  deliverAll();
   return {xy_, polar_, contour_, tracking_, effort_, learning_};
 }
 
 PlotWidget* CentralViews::currentPlot() const {
   const int i = tabs_->currentIndex();
+  deliver(i);
   const auto p = plots();
   return i >= 0 && i < static_cast<int>(p.size()) ? p[static_cast<std::size_t>(i)] : nullptr;
 }

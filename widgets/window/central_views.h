@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "export/report_pdf.h"
 #include "runner/run_types.h"
 
 class QCheckBox;
@@ -33,6 +34,16 @@ class CentralViews : public QWidget {
   ~CentralViews() override;
 
   void setResult(const RunOutputPtr& out);
+  // Marks every view as showing an older result than the document's (empty: not
+  // stale); a new result clears it.
+  void setStale(const QString& why);
+  QString staleNote() const { return stale_; }
+  // A message above the plots that wraps and is never cut off (errors of the
+  // status line); empty hides it.
+  void setBanner(const QString& text, bool error);
+  QString banner() const;
+  // The plots the PDF report draws.
+  ReportPlots reportPlots() const;
   // Names for --view and the settings: xy, polar, time, tracking, effort, learning, 3d.
   bool setView(const QString& name);
   QString viewName() const;
@@ -46,11 +57,13 @@ class CentralViews : public QWidget {
   PlotWidget* currentPlot() const;
   // The widget of the current tab (a plot or the 3-D view).
   QWidget* currentView() const;
-  XyPlot* xy() const { return xy_; }
-  PolarPlot* polar() const { return polar_; }
-  ContourErrorPlot* contour() const { return contour_; }
-  TrackingPlot* tracking() const { return tracking_; }
-  LearningPlot* learning() const { return learning_; }
+  // Each accessor first hands the plot the latest result if it has not had it
+  // (plots on hidden tabs get a result only when shown or asked for).
+  XyPlot* xy() const;
+  PolarPlot* polar() const;
+  ContourErrorPlot* contour() const;
+  TrackingPlot* tracking() const;
+  LearningPlot* learning() const;
   QTabWidget* tabs() const { return tabs_; }
   // Whether the 3-D view was built in (CONTOURLAB_BUILD_VTK).
   static bool has3D();
@@ -66,6 +79,9 @@ class CentralViews : public QWidget {
   QWidget* make3DPage();
   // Makes the 3-D view if it is built in and OpenGL works; false otherwise.
   bool ensure3D();
+  // Hands plot i (the order of plots()) the latest result if it has not had it.
+  void deliver(int i) const;
+  void deliverAll() const;
 
   QTabWidget* tabs_ = nullptr;
   XyPlot* xy_ = nullptr;
@@ -78,9 +94,14 @@ class CentralViews : public QWidget {
   QLabel* note3d_ = nullptr;
   QWidget* view3d_ = nullptr;  // PathView3D once made
   RunOutputPtr shown3d_;       // the result it shows (or will, once made)
+  bool pending3d_ = false;     // shown3d_ not yet handed to the made 3-D view
+  RunOutputPtr latest_;        // the result every plot shows, or will when shown
+  mutable bool pending_[6] = {false, false, false, false, false, false};
   QSlider* magSlider_ = nullptr;
   QDoubleSpinBox* magSpin_ = nullptr;
   QCheckBox* knots_ = nullptr;
+  QLabel* banner_ = nullptr;
+  QString stale_;
 };
 
 }  // namespace cl::gui

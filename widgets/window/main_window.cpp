@@ -2,11 +2,13 @@
 
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QUrl>
 
+#include <algorithm>
 #include <cmath>
 
 #include "document/scenario_document.h"
@@ -23,6 +25,7 @@
 #include "window/central_views.h"
 #include "window/presets.h"
 #include "window/run_status.h"
+#include "window/scenario_title.h"
 
 namespace cl::gui {
 
@@ -37,7 +40,8 @@ QDockWidget* makeDock(QMainWindow* w, const QString& title, const QString& name,
   auto* scroll = new QScrollArea(dock);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // A form wider than the dock scrolls instead of being cut off (1024 x 700).
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   scroll->setWidget(content);
   dock->setWidget(scroll);
   return dock;
@@ -62,9 +66,19 @@ MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
 
   buildDocks();
   buildMenus();
+  addLayoutActions();
 
   connect(doc_, &ScenarioDocument::changed, this, &MainWindow::onDocumentChanged);
   connect(doc_, &ScenarioDocument::fileNameChanged, this, &MainWindow::updateTitle);
+  // The name the scenario was written for holds while its path is the loaded one.
+  connect(doc_, &ScenarioDocument::documentReset, this, [this]() {
+    namedPath_ = doc_->scenario().path;
+    updateTitle();
+  });
+  // Errors also show above the plots, wrapped, where the status line would cut
+  // them off; the next message clears them.
+  connect(status_, &RunStatus::messageChanged, this,
+          [this](const QString& text, bool error) { views_->setBanner(error ? text : QString(), true); });
   connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(runner_, &SimRunner::resultReady, this, &MainWindow::onResult);
   connect(runner_, &SimRunner::runFailed, this, &MainWindow::onFailure);
@@ -91,6 +105,7 @@ MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
   connect(controlPanel_, &ControlPanel::trainRequested, this, &MainWindow::train);
 
   resize(1480, 920);
+  defaultLayout_ = saveState();
   if (opt_.persist) {
     restoreGeometry(store_.geometry());
     restoreState(store_.state());
@@ -120,8 +135,38 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(docks_[2], docks_[4]);
   addDockWidget(Qt::RightDockWidgetArea, docks_[3]);
   docks_[0]->raise();
-  resizeDocks({docks_[0], docks_[3]}, {400, 400}, Qt::Horizontal);
+  sizeDocks();
 }
+
+void MainWindow::sizeDocks() {
+  // Docks take a share of the window, so a 1024 px window keeps room for the
+  // plots and a 1600 px one gives the forms theirs.
+  const int w = std::max(width(), 800);
+  resizeDocks({docks_[0], docks_[3]}, {std::clamp(w * 26 / 100, 260, 430), std::clamp(w * 22 / 100, 230, 400)},
+              Qt::Horizontal);
+}
+
+void MainWindow::resetLayout() {
+  for (QDockWidget* d : docks_) {
+    d->setFloating(false);
+    d->show();
+  }
+  restoreState(defaultLayout_);
+  docks_[0]->raise();
+  sizeDocks();
+}
+
+void MainWindow::addLayoutActions() {
+  // Into the View menu made by buildMenus().
+  for (QAction* a : menuBar()->actions()) {
+    if (!a->menu() || a->text() != "&View") continue;
+    a->menu()->addSeparator();
+    a->menu()->addAction("Reset &layout", this, &MainWindow::resetLayout)
+        ->setToolTip("Put the docks back where they start, sized for the window");
+  }
+}
+
+QString MainWindow::titleOf(const Scenario& s) const { return scenarioTitle(s, namedPath_); }
 
 void MainWindow::train(int passes) {
   views_->setView("learning");
@@ -146,6 +191,7 @@ bool MainWindow::raiseDock(const QString& name) {
 }
 
 void MainWindow::onDocumentChanged() {
+  updateTitle();
   pathPanel_->sync();
   machinePanel_->sync();
   controlPanel_->sync();
@@ -155,7 +201,7 @@ void MainWindow::onDocumentChanged() {
 
 void MainWindow::onResult(const RunOutputPtr& out) {
   views_->setResult(out);
-  resultsPanel_->setResult(out);
+  resultsPanel_->setResult(out, titleOf(out->scenario));
   const double peak = out->result.metrics.contour.peak;
   status_->setFigures(QString("%1 samples · %2 ms · peak ε %3 µm")
                           .arg(out->result.metrics.samples)
@@ -175,13 +221,22 @@ void MainWindow::onFailure(const RunFailure& f) {
   // document (and can be undone), nothing is lost.
   QString msg = QString::fromStdString(f.message);
   if (f.kind == RunFailure::Kind::Unstable) msg += " -- the plots show the last stable run";
+  // The plots and Results keep the last good run: say so on them, until a run of
+  // the document succeeds again.
+  if (f.kind != RunFailure::Kind::Cancelled && runner_->latest()) {
+    const QString why = f.kind == RunFailure::Kind::Unstable
+                            ? "Stale: the last run was unstable; this is the last stable run"
+                            : "Stale: the edited scenario cannot run; this is the last run that did";
+    views_->setStale(why);
+    resultsPanel_->setStale(why);
+  }
   if (f.kind == RunFailure::Kind::Cancelled) status_->showMessage("Cancelled: the plots show the last finished run");
   else status_->showError(msg);
   emit runEnded(f.id, false);
 }
 
 void MainWindow::updateTitle() {
-  const QString name = QString::fromStdString(doc_->scenario().name);
+  const QString name = titleOf(doc_->scenario());
   const QString file = doc_->fileName();
   QString t = "ContourLab";
   if (!name.isEmpty()) t = name + " — " + t;

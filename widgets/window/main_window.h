@@ -56,6 +56,12 @@ class MainWindow : public QMainWindow {
   void train(int passes);
   // Raises a dock by name: path, machine, control, results, cutting.
   bool raiseDock(const QString& name);
+  // View > Reset layout: the docks where they start, sized for the window.
+  void resetLayout();
+  // The name of a scenario as the title, Results, Compare and the report give it
+  // (window/scenario_title.h): its own name while its path is the one it was
+  // loaded with, else the path it has now.
+  QString titleOf(const Scenario& s) const;
 
   ScenarioDocument* document() const { return doc_; }
   SimRunner* runner() const { return runner_; }
@@ -88,6 +94,8 @@ class MainWindow : public QMainWindow {
   void onResult(const RunOutputPtr& out);
   void onFailure(const RunFailure& f);
   void updateTitle();
+  void addLayoutActions();
+  void sizeDocks();
   void actOpen();
   void actSave();
   void actSaveAs();
@@ -116,6 +124,8 @@ class MainWindow : public QMainWindow {
   CompareDialog* compare_ = nullptr;
   QTimer progressDelay_;
   QString lastExportDir_;
+  Json namedPath_;            // the path the document was loaded with
+  QByteArray defaultLayout_;  // saveState() right after the docks were made
 };
 
 }  // namespace cl::gui

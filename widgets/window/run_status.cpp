@@ -37,6 +37,7 @@ void RunStatus::showMessage(const QString& text) {
   message_->setStyleSheet(QString());
   message_->setText(text);
   message_->setToolTip(text);
+  emit messageChanged(text, false);
 }
 
 void RunStatus::showError(const QString& text) {
@@ -44,6 +45,7 @@ void RunStatus::showError(const QString& text) {
   message_->setStyleSheet("color: #b00020; font-weight: bold;");
   message_->setText(text);
   message_->setToolTip(text);
+  emit messageChanged(text, true);
 }
 
 void RunStatus::showProgress(double fraction) {

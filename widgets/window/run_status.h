@@ -26,6 +26,8 @@ class RunStatus : public QWidget {
 
  signals:
   void cancelClicked();
+  // Every new message; error says whether it is shown as one.
+  void messageChanged(const QString& text, bool error);
 
  private:
   QLabel* message_ = nullptr;
