@@ -53,6 +53,16 @@ int main(int argc, char** argv) {
   opt.persist = !screenshot;
   cl::gui::MainWindow w(opt);
 
+  if (cli.isSet(size)) {
+    const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(cli.value(size));
+    if (!m.hasMatch()) return usageError("--size needs WIDTHxHEIGHT, e.g. 1600x1000");
+    w.resize(m.captured(1).toInt(), m.captured(2).toInt());
+  } else if (screenshot) {
+    w.resize(1600, 1000);
+  }
+  // The docks take their share of the size asked for (View > Reset layout).
+  if (screenshot || cli.isSet(size)) w.resetLayout();
+
   if (cli.isSet(view) && !w.views()->setView(cli.value(view)))
     return usageError("unknown view '" + cli.value(view) + "' (use " +
                       cl::gui::CentralViews::viewNames().join(", ") + ")");
@@ -63,13 +73,6 @@ int main(int argc, char** argv) {
     const double m = cli.value(magnify).toDouble(&ok);
     if (!ok || !(m >= 1 && m <= 10000)) return usageError("--magnify needs a number from 1 to 10000");
     w.views()->setMagnification(m);
-  }
-  if (cli.isSet(size)) {
-    const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(cli.value(size));
-    if (!m.hasMatch()) return usageError("--size needs WIDTHxHEIGHT, e.g. 1600x1000");
-    w.resize(m.captured(1).toInt(), m.captured(2).toInt());
-  } else if (screenshot) {
-    w.resize(1600, 1000);
   }
 
   cl::gui::ScreenshotTaker* taker = nullptr;

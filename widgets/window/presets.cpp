@@ -3,7 +3,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QDirIterator>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <algorithm>
 
@@ -24,12 +27,25 @@ QString presetDir() {
   return QString();
 }
 
+bool isScenarioFile(const QString& file) {
+  // Study files (*.study.json) and neuro weights (seed000_weights/...) are JSON
+  // too, but not scenarios: a scenario is an object with a path.
+  if (file.endsWith(".study.json", Qt::CaseInsensitive)) return false;
+  QFile f(file);
+  if (!f.open(QIODevice::ReadOnly)) return false;
+  const QJsonDocument d = QJsonDocument::fromJson(f.readAll());
+  return d.isObject() && d.object().contains("path");
+}
+
 QStringList presetFiles() {
   const QString dir = presetDir();
   if (dir.isEmpty()) return {};
   QStringList out;
   QDirIterator it(dir, {"*.json"}, QDir::Files, QDirIterator::Subdirectories);
-  while (it.hasNext()) out << QDir(dir).relativeFilePath(it.next());
+  while (it.hasNext()) {
+    const QString f = it.next();
+    if (isScenarioFile(f)) out << QDir(dir).relativeFilePath(f);
+  }
   // Top-level presets first, then each folder's, each group by name.
   std::sort(out.begin(), out.end(), [](const QString& a, const QString& b) {
     const bool da = a.contains('/'), db = b.contains('/');

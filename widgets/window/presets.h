@@ -10,8 +10,11 @@ namespace cl::gui {
 
 // The first existing preset folder, or empty.
 QString presetDir();
-// Every *.json below presetDir(), as paths relative to it, sorted (folders first).
+// Every scenario below presetDir() (not study files, not neuro weights), as paths
+// relative to it, sorted (folders first).
 QStringList presetFiles();
+// Whether a JSON file is a scenario (an object with a "path"), not a study or weights file.
+bool isScenarioFile(const QString& file);
 // resources/scenarios/default.json, or empty if there is none.
 QString defaultScenario();
 
