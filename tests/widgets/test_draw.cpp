@@ -2,9 +2,18 @@
 // every step undoable, and the drawn path simulated.
 #include <gtest/gtest.h>
 
+#include <QTest>
+
+#include <qcustomplot.h>
+
+#include <cmath>
+#include <vector>
+
 #include "document/scenario_document.h"
 #include "draw/draw_model.h"
 #include "draw/draw_tool.h"
+#include "plots/xy_plot.h"
+#include "window/central_views.h"
 #include "runner/sim_runner.h"
 #include "widget_test_util.h"
 #include "window/main_window.h"
@@ -116,4 +125,46 @@ TEST(Draw, KindChangeKeepsThePointsAndIsUndoable) {
   f.doc().undoStack()->undo();
   EXPECT_EQ(f.doc().scenario().path["type"], "polyline");
   EXPECT_EQ(f.w.drawModel()->kind(), "polyline");
+}
+
+// Issue 17: the view does not re-fit while drawing, so a click lands where it is
+// aimed, on the screen as the user sees it, click after click.
+TEST(Draw, AClickLandsWhereItIsAimed) {
+  Fixture f;
+  ASSERT_TRUE(test::waitUntil([&] { return f.w.runner()->latest() && !f.w.runner()->busy(); }));
+  QTest::qWait(100);
+  XyPlot* xy = f.w.views()->xy();
+  QCustomPlot* cp = xy->customPlot();
+  f.w.drawModel()->startNew();
+  const QCPRange x0 = cp->xAxis->range(), y0 = cp->yAxis->range();
+  // Whole millimetres (the grid snaps to 1 mm) spread over the view.
+  std::vector<QPointF> aims;
+  for (QPointF f : {QPointF(0.8, 0.2), QPointF(0.2, 0.7), QPointF(0.55, 0.9), QPointF(0.1, 0.1), QPointF(0.5, 0.5)})
+    aims.emplace_back(std::round(x0.lower + f.x() * x0.size()), std::round(y0.lower + f.y() * y0.size()));
+  int n = 0;
+  for (QPointF aim : aims) {
+    // Aimed on the screen as it is now (after the previous click's run and replot).
+    const QPoint px(static_cast<int>(std::lround(cp->xAxis->coordToPixel(aim.x()))),
+                    static_cast<int>(std::lround(cp->yAxis->coordToPixel(aim.y()))));
+    QTest::mouseClick(cp, Qt::LeftButton, Qt::NoModifier, px);
+    ++n;
+    ASSERT_EQ(static_cast<int>(f.w.drawModel()->points().size()), n);
+    EXPECT_EQ(f.w.drawModel()->points().back(), aim) << "click " << n;
+    // The drawn path runs and is redrawn; the view stays where it was.
+    if (n >= 2)
+      ASSERT_TRUE(test::waitUntil([&] {
+        const RunOutputPtr out = f.w.runner()->latest();
+        return !f.w.runner()->busy() && out->scenario.path.contains("points") &&
+               static_cast<int>(out->scenario.path["points"].size()) == n;
+      }));
+    QTest::qWait(2 * PlotWidget::kReplotMs + 20);
+    EXPECT_EQ(cp->xAxis->range().lower, x0.lower) << "click " << n;
+    EXPECT_EQ(cp->xAxis->range().upper, x0.upper) << "click " << n;
+    EXPECT_EQ(cp->yAxis->range().lower, y0.lower) << "click " << n;
+    EXPECT_EQ(cp->yAxis->range().upper, y0.upper) << "click " << n;
+  }
+  // Fit view is the explicit action that moves it.
+  xy->fitView();
+  QTest::qWait(2 * PlotWidget::kReplotMs + 20);
+  EXPECT_NE(cp->xAxis->range().lower, x0.lower);
 }

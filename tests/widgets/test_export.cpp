@@ -7,9 +7,14 @@
 #include <QImage>
 #include <QSet>
 #include <QSvgRenderer>
+#include <QTest>
+
+#include <qcustomplot.h>
 
 #include <sstream>
 
+#include "draw/draw_model.h"
+#include "draw/draw_tool.h"
 #include "export/image_export_dialog.h"
 #include "export/result_export.h"
 #include "plots/plot_widget.h"
@@ -55,7 +60,9 @@ TEST(Export, EveryPlotWritesValidPngPdfAndSvg) {
     ASSERT_TRUE(p->exportTo(fp, png, &err)) << name << ": " << err.toStdString();
     const QImage img(fp);
     ASSERT_FALSE(img.isNull()) << name;
-    EXPECT_EQ(img.size(), QSize(1200, 800)) << name;  // 600 x 400 at 192 dpi = scale 2
+    // The size asked for is the file's size in pixels; 192 dpi draws text and
+    // lines twice as large on it, it does not double the image (issue 17).
+    EXPECT_EQ(img.size(), QSize(600, 400)) << name;
     EXPECT_GT(distinctColours(img), 8) << name;        // axes, labels and data, not a blank page
     EXPECT_NEAR(img.dotsPerMeterX(), 192 / 0.0254, 2) << name;
 
@@ -77,6 +84,73 @@ TEST(Export, EveryPlotWritesValidPngPdfAndSvg) {
     EXPECT_TRUE(svgText.contains("<text")) << name;
     EXPECT_FALSE(svgText.contains("<image")) << name;
   }
+}
+
+TEST(Export, APngOf1200x800PixelsIsExactlyThatAtAnyResolution) {
+  Loaded l;
+  const QString dir = test::tempDir();
+  for (int dpi : {96, 144, 150, 192, 300}) {
+    const QString f = dir + QString("/xy-%1.png").arg(dpi);
+    QString err;
+    ASSERT_TRUE(l.w.views()->xy()->exportTo(f, {ImageFormat::Png, 1200, 800, dpi}, &err)) << err.toStdString();
+    const QImage img(f);
+    EXPECT_EQ(img.size(), QSize(1200, 800)) << dpi << " dpi";
+    EXPECT_NEAR(img.dotsPerMeterX(), dpi / 0.0254, 2) << dpi << " dpi";
+    EXPECT_GT(distinctColours(img), 8) << dpi << " dpi";
+  }
+  // The same plot at 96 and 192 dpi: the higher resolution draws larger text,
+  // so fewer pixels stay white... and the image is not simply the same.
+  EXPECT_NE(QImage(dir + "/xy-96.png"), QImage(dir + "/xy-192.png"));
+}
+
+// Exports show data only: no crosshair, no readout, no control points of a
+// drawing; and the readout leaves with the mouse and with a new scenario.
+TEST(Export, ExportsShowDataOnlyAndTheReadoutDoesNotOutstayTheMouse) {
+  Loaded l;
+  XyPlot* xy = l.w.views()->xy();
+  QTest::qWait(100);
+  const QImage clean = xy->renderImage(QSize(500, 400));
+  const QString dir = test::tempDir();
+  QString err;
+  ASSERT_TRUE(xy->exportTo(dir + "/clean.svg", {ImageFormat::Svg, 500, 400, 96}, &err));
+  QCustomPlot* cp = xy->customPlot();
+  auto hover = [&] {
+    const QPointF at = cp->axisRect()->center();
+    QMouseEvent move(QEvent::MouseMove, at, cp->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(cp, &move);
+  };
+  hover();
+  ASSERT_TRUE(xy->crosshairVisible());
+  // Screen helpers on: the crosshair, and a drawing's control points (draw mode
+  // on, two points: not yet the path).
+  l.w.drawTool()->setActive(true);
+  l.w.drawModel()->startNew();
+  l.w.drawTool()->press({1, 1}, Qt::LeftButton);
+  l.w.drawTool()->release();
+  QTest::qWait(100);
+  hover();
+  ASSERT_TRUE(xy->crosshairVisible());
+  EXPECT_EQ(xy->renderImage(QSize(500, 400)), clean);
+  ASSERT_TRUE(xy->exportTo(dir + "/helpers.svg", {ImageFormat::Svg, 500, 400, 96}, &err));
+  EXPECT_EQ(readAll(dir + "/helpers.svg"), readAll(dir + "/clean.svg"));
+  EXPECT_FALSE(readAll(dir + "/helpers.svg").contains("x = "));
+  // The control points are for the drawing mode only: off, they are gone from
+  // the screen too.
+  l.w.drawTool()->setActive(false);
+  // The mouse leaves: the readout goes.
+  hover();
+  ASSERT_TRUE(xy->crosshairVisible());
+  QEvent leave(QEvent::Leave);
+  QCoreApplication::sendEvent(cp, &leave);
+  EXPECT_FALSE(xy->crosshairVisible());
+  // Another scenario loads: the readout of the old one goes.
+  hover();
+  ASSERT_TRUE(xy->crosshairVisible());
+  ASSERT_TRUE(l.w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/seed001_table2_pid.json"))));
+  ASSERT_TRUE(test::waitUntil([&] { return !l.w.runner()->busy() && l.w.runner()->latest()->scenario.name == l.w.document()->scenario().name; }));
+  QTest::qWait(100);
+  EXPECT_FALSE(xy->crosshairVisible());
+  for (PlotWidget* p : l.w.views()->plots()) EXPECT_FALSE(p->crosshairVisible()) << p->title().toStdString();
 }
 
 TEST(Export, AllPlotsGoToOneFileEach) {

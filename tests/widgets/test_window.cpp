@@ -6,18 +6,34 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QComboBox>
+#include <QDockWidget>
 #include <QFile>
+#include <QLabel>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTableWidget>
+#include <QTest>
 
+#include <qcustomplot.h>
+
+#include "compare/compare_dialog.h"
 #include "document/scenario_document.h"
+#include "draw/draw_model.h"
+#include "draw/draw_tool.h"
+#include "export/report_pdf.h"
 #include "io/scenario_io.h"
+#include "panels/model_picker.h"
 #include "panels/results_panel.h"
 #include "plots/polar_plot.h"
+#include "plots/xy_plot.h"
 #include "runner/sim_runner.h"
 #include "widget_test_util.h"
 #include "window/central_views.h"
 #include "window/main_window.h"
+#include "window/presets.h"
 #include "window/run_status.h"
+#include "window/scenario_title.h"
 #include "window/session_store.h"
 
 using namespace cl;
@@ -164,4 +180,269 @@ TEST(Window, HiddenPolarPlotKeepsEqualScalesInExports) {
   };
   const double tall = redBoxAspect(QSize(600, 1000)), wide = redBoxAspect(QSize(1000, 600));
   EXPECT_NEAR(tall / wide, 1.0, 0.03) << "tall " << tall << " wide " << wide;
+}
+
+// ---- issue 17: geometry you can trust, names that follow the path, one unit ----
+
+namespace {
+
+struct Shown {
+  MainWindow w{WindowOptions{false}};
+  explicit Shown(QSize size = QSize(1600, 1000), const char* scenario = "resources/scenarios/default.json") {
+    w.resize(size);
+    w.show();
+    EXPECT_TRUE(w.openScenario(src(scenario)));
+    settle();
+  }
+  void settle() {
+    EXPECT_TRUE(test::waitUntil([&] { return w.runner()->latest() && !w.runner()->busy(); }));
+    QTest::qWait(2 * PlotWidget::kReplotMs + 20);  // the replot throttle
+  }
+};
+
+double aspect(const PlotWidget* p) { return p->pixelsPerUnitX() / p->pixelsPerUnitY(); }
+
+}  // namespace
+
+TEST(Window, XyAndPolarKeepEqualScalesAfterResizeZoomAndNewData) {
+  Shown s;
+  for (const char* view : {"xy", "polar"}) {
+    ASSERT_TRUE(s.w.views()->setView(view));
+    QTest::qWait(100);
+    PlotWidget* p = s.w.views()->currentPlot();
+    ASSERT_TRUE(p->equalAspect()) << view;
+    EXPECT_NEAR(aspect(p), 1.0, 1e-6) << view;
+    // Wide, tall, small and back: one unit is as many pixels on x as on y at
+    // once after the resize, before any replot timer.
+    for (QSize size : {QSize(1600, 600), QSize(900, 1000), QSize(1024, 700), QSize(1600, 1000)}) {
+      s.w.resize(size);
+      QCoreApplication::processEvents();
+      EXPECT_NEAR(aspect(p), 1.0, 1e-6) << view << " at " << size.width() << "x" << size.height();
+      QTest::qWait(60);
+      EXPECT_NEAR(aspect(p), 1.0, 1e-6) << view << " at " << size.width() << "x" << size.height();
+    }
+  }
+  // The user's zoom (x only, as a careless caller could) and a resize keep equal scales.
+  XyPlot* xy = s.w.views()->xy();
+  ASSERT_TRUE(s.w.views()->setView("xy"));
+  QTest::qWait(60);
+  xy->customPlot()->xAxis->setRange(-5, 5);
+  xy->replotNow();
+  EXPECT_FALSE(xy->autoFit());
+  EXPECT_NEAR(aspect(xy), 1.0, 1e-6);
+  s.w.resize(1200, 800);
+  QCoreApplication::processEvents();
+  EXPECT_NEAR(aspect(xy), 1.0, 1e-6);
+  // New data: another path, and a re-tuned run of it.
+  s.w.document()->setModelType(Target{Block::Path, 0}, "line");
+  s.settle();
+  EXPECT_NEAR(aspect(xy), 1.0, 1e-6);
+  s.w.document()->setNumber(Target{Block::AxisController, 0}, "kp", 3.0);
+  s.settle();
+  EXPECT_NEAR(aspect(xy), 1.0, 1e-6);
+}
+
+TEST(Window, TitleResultsCompareAndReportNameThePathAfterASwitch) {
+  Shown s;
+  const QString name = QString::fromStdString(s.w.document()->scenario().name);
+  EXPECT_TRUE(s.w.windowTitle().startsWith(name)) << s.w.windowTitle().toStdString();
+  EXPECT_TRUE(s.w.resultsPanel()->headerText().contains(name.toHtmlEscaped()));
+  // A line, a G-code file and a drawing: each is named; the old name only as
+  // "edited from".
+  auto check = [&](const QString& what) {
+    s.settle();
+    const RunOutputPtr out = s.w.runner()->latest();
+    const QString t = s.w.titleOf(out->scenario);
+    EXPECT_TRUE(t.startsWith(what)) << t.toStdString();
+    EXPECT_TRUE(t.contains("edited from \"" + name + "\"")) << t.toStdString();
+    EXPECT_TRUE(s.w.windowTitle().contains(t)) << s.w.windowTitle().toStdString();
+    EXPECT_TRUE(s.w.resultsPanel()->headerText().contains(t.toHtmlEscaped())) << s.w.resultsPanel()->headerText().toStdString();
+    EXPECT_EQ(runReport(*out, s.w.views()->reportPlots(), t).title, t);
+    CompareDialog* c = s.w.showCompare();
+    bool named = false;
+    for (QLabel* l : c->findChildren<QLabel*>()) named = named || l->text().contains(t.toHtmlEscaped());
+    EXPECT_TRUE(named) << "Compare does not name " << t.toStdString();
+    c->close();
+  };
+  s.w.document()->setModelType(Target{Block::Path, 0}, "line");
+  check("Line");
+  ASSERT_TRUE(s.w.openAnyFile(src("resources/scenarios/examples/pocket.ngc")));
+  check(pathSummary(s.w.document()->scenario().path));
+  EXPECT_TRUE(pathSummary(s.w.document()->scenario().path).endsWith("pocket.ngc"));
+  s.w.drawModel()->startNew();
+  s.w.drawTool()->setActive(true);
+  for (QPointF p : {QPointF(0, 0), QPointF(10, 0), QPointF(10, 10)}) {
+    s.w.drawTool()->press(p, Qt::LeftButton);
+    s.w.drawTool()->release();
+  }
+  check(pathSummary(s.w.document()->scenario().path));
+  EXPECT_TRUE(pathSummary(s.w.document()->scenario().path).endsWith("3 points"));
+  // Undone back to the loaded path, the scenario's own name is right again.
+  while (s.w.document()->undoStack()->canUndo()) s.w.document()->undoStack()->undo();
+  s.settle();
+  EXPECT_EQ(s.w.titleOf(s.w.runner()->latest()->scenario), name);
+}
+
+TEST(Window, PathTypeBoxAndDrawKindFollowTheDocument) {
+  Shown s;
+  // A choice that does not happen (a file type whose dialog was cancelled) does
+  // not stay in the box: the next sync shows the document's type.
+  ModelPicker picker(pathTypeDescs(), QString());
+  picker.setConfig("circle", {});
+  picker.combo()->setCurrentIndex(picker.combo()->findData("gcode"));
+  picker.setConfig("circle", {});
+  EXPECT_EQ(picker.combo()->currentData().toString(), "circle");
+  // Draw's curve kind starts again at a polyline with a new document.
+  s.w.drawModel()->startNew();
+  s.w.drawTool()->setActive(true);
+  for (QPointF p : {QPointF(0, 0), QPointF(5, 5), QPointF(10, 0)}) {
+    s.w.drawTool()->press(p, Qt::LeftButton);
+    s.w.drawTool()->release();
+  }
+  s.w.drawModel()->setKind("bspline");
+  EXPECT_EQ(s.w.drawModel()->kind(), "bspline");
+  ASSERT_TRUE(s.w.openScenario(src("resources/scenarios/default.json")));
+  EXPECT_EQ(s.w.drawModel()->kind(), "polyline");
+}
+
+TEST(Window, AnUnstableRunMarksPlotsAndResultsStaleUntilTheNextGoodRun) {
+  Shown s;
+  EXPECT_TRUE(s.w.views()->staleNote().isEmpty());
+  EXPECT_FALSE(s.w.resultsPanel()->isStale());
+  s.w.document()->setNumber(Target{Block::Simulation, 0}, "divergence_limit_mm", 1e-6);
+  ASSERT_TRUE(test::waitUntil([&] { return !s.w.runner()->busy() && !s.w.views()->staleNote().isEmpty(); }));
+  EXPECT_TRUE(s.w.views()->staleNote().contains("unstable"));
+  EXPECT_TRUE(s.w.views()->xy()->staleNote().contains("unstable"));
+  EXPECT_TRUE(s.w.resultsPanel()->isStale());
+  EXPECT_TRUE(s.w.resultsPanel()->headerText().contains("Stale"));
+  // Exports show data, not the note.
+  EXPECT_EQ(s.w.views()->xy()->renderImage(QSize(400, 300)),
+            [&] {
+              s.w.views()->xy()->setStaleNote(QString());
+              return s.w.views()->xy()->renderImage(QSize(400, 300));
+            }());
+  s.w.document()->undoStack()->undo();
+  s.settle();
+  EXPECT_TRUE(s.w.views()->staleNote().isEmpty());
+  EXPECT_FALSE(s.w.resultsPanel()->isStale());
+}
+
+TEST(Window, PresetsAreScenariosOnlyAndErrorsAreReadableUntilTheNextSuccess) {
+  const QStringList presets = presetFiles();
+  EXPECT_TRUE(presets.contains("default.json"));
+  EXPECT_TRUE(presets.contains("papers/seed001_table5_circle_ccc.json"));
+  for (const QString& p : presets) {
+    EXPECT_FALSE(p.contains("weights")) << p.toStdString();
+    EXPECT_FALSE(p.endsWith(".study.json")) << p.toStdString();
+    EXPECT_NO_THROW(io::readScenarioFile((presetDir() + "/" + p).toStdString())) << p.toStdString();
+  }
+  // The weights file the menu used to offer is refused with a located error,
+  // shown whole above the plots (the status line would cut it off) ...
+  Shown s;
+  const QString weights = src("resources/scenarios/papers/seed000_weights/table3_circle_nn50.json");
+  EXPECT_FALSE(isScenarioFile(weights));
+  QString err;
+  EXPECT_FALSE(s.w.openScenario(weights, &err));
+  EXPECT_EQ(s.w.views()->banner(), err);
+  EXPECT_TRUE(err.startsWith("error: ")) << err.toStdString();
+  // ... and cleared by the next success.
+  ASSERT_TRUE(s.w.openScenario(src("resources/scenarios/seed001_table2_pid.json")));
+  EXPECT_TRUE(s.w.views()->banner().isEmpty());
+}
+
+TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
+  Shown s(QSize(1024, 700));
+  for (const char* dock : {"path", "machine", "control", "cutting", "results"}) {
+    ASSERT_TRUE(s.w.raiseDock(dock));
+    QTest::qWait(30);
+    for (QWidget* c : s.w.findChildren<QWidget*>()) {
+      if (!c->isVisible() || c->isWindow()) continue;
+      // Contents of a scroll area may be cut by its viewport: that is scrolling.
+      const QSize hint = c->minimumSizeHint();
+      if (!hint.isValid()) continue;
+      EXPECT_GE(c->width(), hint.width()) << dock << ": " << c->metaObject()->className() << " '"
+                                          << c->objectName().toStdString() << "' " << c->width() << " < "
+                                          << hint.width();
+    }
+  }
+  QTabBar* bar = s.w.views()->tabs()->tabBar();
+  const QRect last = bar->tabRect(bar->count() - 1);
+  EXPECT_LE(last.right(), bar->width()) << "the last tab is behind the scroll arrows";
+  EXPECT_GE(s.w.views()->width(), 480);
+  // View > Reset layout after a detour to 1600 x 1000 gives the docks their share.
+  s.w.resize(1600, 1000);
+  s.w.resetLayout();
+  QTest::qWait(50);
+  for (QDockWidget* d : s.w.findChildren<QDockWidget*>())
+    if (d->isVisible()) EXPECT_GE(d->width(), 230) << d->objectName().toStdString();
+}
+
+// One unit per quantity: the same labels and units whatever the size of the
+// error (a run of microns and one of millimetres).
+TEST(Window, OneUnitPerQuantityInEveryPlotAndResultsRow) {
+  Shown s;
+  struct Expect {
+    const char* plot;
+    const char* x;
+    const char* y;
+  };
+  const Expect table[] = {{"XY path", "x [mm]", "y [mm]"},
+                          {"Polar (ballbar)", "", ""},
+                          {"Contour error", "time t [s]", "contour error ε [µm]"},
+                          {"Tracking error", "time t [s]", "tracking error [µm]"},
+                          {"Control effort", "time t [s]", "control effort u [plant input]"},
+                          {"Learning curve", "pass", "peak contour error [µm]"}};
+  auto checkAll = [&](const char* run) {
+    const std::vector<PlotWidget*> plots = s.w.views()->plots();
+    ASSERT_EQ(plots.size(), std::size(table));
+    for (std::size_t i = 0; i < plots.size(); ++i) {
+      QTest::qWait(1);
+      EXPECT_EQ(plots[i]->title(), table[i].plot) << run;
+      EXPECT_EQ(plots[i]->customPlot()->xAxis->label(), table[i].x) << run << " " << table[i].plot;
+      EXPECT_EQ(plots[i]->customPlot()->yAxis->label(), table[i].y) << run << " " << table[i].plot;
+    }
+    EXPECT_EQ(s.w.views()->learning()->customPlot()->yAxis2->label(), "ISE [mm²]") << run;
+    const RunOutputPtr out = s.w.runner()->latest();
+    for (const MetricRow& r : metricRows(*out)) {
+      const QString l = r.label.toLower();
+      if (l.contains("ise")) EXPECT_EQ(r.unit, "mm²") << run << " " << r.label.toStdString();
+      else if (l.contains("error") || l.contains("peak") || l.contains("e_peak"))
+        EXPECT_EQ(r.unit, "µm") << run << " " << r.label.toStdString();
+      if (r.unit == "µm") EXPECT_EQ(r.scale, 1000.0) << r.label.toStdString();
+      if (l.contains("feed")) EXPECT_EQ(r.unit, "mm/s") << r.label.toStdString();
+    }
+    // The Results table shows the same units.
+    QTableWidget* t = s.w.resultsPanel()->table();
+    for (int row = 0; row < t->rowCount(); ++row) {
+      const QString l = t->item(row, 0)->text();
+      if (l.contains("error", Qt::CaseInsensitive) && !l.contains("ISE"))
+        EXPECT_TRUE(l.endsWith("[µm]")) << run << " " << l.toStdString();
+    }
+  };
+  ASSERT_LT(s.w.runner()->latest()->result.metrics.contour.peak, 0.5);
+  checkAll("microns");
+  // Millimetres of error: a tenth of the gain at ten times the feed.
+  s.w.document()->setNumber(Target{Block::Feed, 0}, "rate_mm_s", 400);
+  s.w.document()->setNumber(Target{Block::AxisController, 0}, "kp", 0.5);
+  s.w.document()->setNumber(Target{Block::AxisController, 1}, "kp", 0.5);
+  s.settle();
+  ASSERT_GT(s.w.runner()->latest()->result.metrics.contour.peak, 0.5);
+  checkAll("millimetres");
+}
+
+TEST(Window, PolarTabSaysWhenThePathIsNotACircle) {
+  Shown s;
+  s.w.document()->setModelType(Target{Block::Path, 0}, "line");
+  s.settle();
+  ASSERT_TRUE(s.w.views()->setView("polar"));
+  QTest::qWait(100);
+  EXPECT_FALSE(s.w.views()->polar()->data().has_value());
+  bool said = false;
+  for (int i = 0; i < s.w.views()->polar()->customPlot()->itemCount(); ++i)
+    if (auto* t = qobject_cast<QCPItemText*>(s.w.views()->polar()->customPlot()->item(i)))
+      if (t->visible() && t->text().startsWith("The path is not a circle")) said = true;
+  EXPECT_TRUE(said);
+  // No empty ring scale: nothing drawn but the message.
+  for (int i = 0; i < s.w.views()->polar()->customPlot()->plottableCount(); ++i)
+    EXPECT_FALSE(s.w.views()->polar()->customPlot()->plottable(i)->visible()) << i;
 }
