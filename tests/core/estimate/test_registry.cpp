@@ -140,3 +140,15 @@ TEST(ReferenceFrame, ReadsTheCurveFromTheReferenceDerivatives) {
     }
   }
 }
+
+TEST(EstimatorTable, TheThreeDCapabilityIsTheRowsFlag) {
+  // One place says whether a model handles 3-D paths: its registry row. The
+  // instance reports the row, and the validator's hint lists the rows that say yes.
+  for (const auto& e : estimatorTable()) {
+    auto m = e.make(defaultValues(*e.desc));
+    EXPECT_EQ(m->supports3D(), e.supports3D) << e.desc->type;
+    EXPECT_EQ(findEstimator(e.desc->type), &e);
+  }
+  EXPECT_EQ(findEstimator("osculating"), nullptr);
+  EXPECT_EQ(estimators3DList(), "tangent, vector_estimate, knot_point or parametric");
+}
