@@ -10,6 +10,7 @@
 
 using cl::gui::thinMinMax;
 using cl::gui::thinXY;
+using cl::gui::thinXYOverdraw;
 
 TEST(ThinMinMax, KeepsSpikesAndBoundsTheCount) {
   const std::size_t n = 200000;
