@@ -3,6 +3,9 @@
 // controllers work with every estimator, in 2-D and (CEC) in 3-D.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iostream>
+
 #include "contour_fixtures.h"
 
 using namespace cl;
@@ -66,6 +69,13 @@ TEST(ContourSim, VgcccWithTheCircleModelBeatsNoCouplingOnTheParabola) {
   auto vg = test::run(test::scenario(parabola, 60, test::seed002Axes(),
                                      R"({"estimator": "circle", "controller": {"type": "vgccc", "gain": 1}})"));
   EXPECT_LT(vg.metrics.contour.peak, base.metrics.contour.peak);
+  // By a factor: seed 002 prints no P-only run of the parabola; on this set-up ours
+  // lowers the peak to 0.75 and the RMS to 0.68 of the uncoupled run (the paper's own
+  // Table 2 set-up gives 0.48 / 0.50, docs/reproduction.md). Asserted with a margin.
+  std::cout << "VG-CCC / P only: peak " << vg.metrics.contour.peak / base.metrics.contour.peak << ", rms "
+            << vg.metrics.contour.rms / base.metrics.contour.rms << "\n";
+  EXPECT_LT(vg.metrics.contour.peak, 0.85 * base.metrics.contour.peak);
+  EXPECT_LT(vg.metrics.contour.rms, 0.8 * base.metrics.contour.rms);
 }
 
 TEST(ContourSim, CecWithTheParametricVectorWorksOnThreeAxes) {
@@ -75,6 +85,17 @@ TEST(ContourSim, CecWithTheParametricVectorWorksOnThreeAxes) {
                                       R"({"estimator": "parametric", "controller": {"type": "cec"}})"));
   EXPECT_EQ(cec.trace.naxes, 3);
   EXPECT_LT(cec.metrics.contour.peak, 0.25 * base.metrics.contour.peak);
-  // The z axis is corrected too: its effort differs from the uncoupled run.
-  EXPECT_NE(cec.metrics.effortRms[2], base.metrics.effortRms[2]);
+  // The z axis is corrected too: the CEC changes the z effort by a real amount (0.59 of
+  // its RMS here; an ulp passed the old EXPECT_NE). Its z tracking error is about the
+  // uncoupled run's (the CEC lowers the contour error, not each axis's lag): within 10 %.
+  ASSERT_EQ(cec.trace.size(), base.trace.size());
+  double du = 0, u = 0;
+  for (std::size_t k = 0; k < cec.trace.size(); ++k) {
+    du += (cec.trace.u[2][k] - base.trace.u[2][k]) * (cec.trace.u[2][k] - base.trace.u[2][k]);
+    u += base.trace.u[2][k] * base.trace.u[2][k];
+  }
+  std::cout << "z: rms(u_cec - u_base) / rms(u_base) = " << std::sqrt(du / u) << ", z tracking rms cec / base = "
+            << cec.metrics.tracking[2].rms / base.metrics.tracking[2].rms << "\n";
+  EXPECT_GT(std::sqrt(du / u), 0.2);
+  EXPECT_LT(cec.metrics.tracking[2].rms, 1.1 * base.metrics.tracking[2].rms);
 }

@@ -1,6 +1,7 @@
 // Force errors and the hold-out study (seed 003 Tables 8-10).
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <set>
 
 #include "cutting/holdout.h"
@@ -112,6 +113,13 @@ TEST(Holdout, OmittedTestsAreWorseThanTrainedOnes) {
   PreparedTests data = prepareTests(lee1998Tests().tests);
   HoldoutResult r = runHoldout(data, quick(4, 2));
   EXPECT_GT(r.netAverageOmitted.fyPct, r.netAverage.fyPct);
+  // By a factor: the paper's nets go from 0.19 % (Fy, nothing omitted, Table 8) to
+  // 15.5 % with 6 omitted (Table 9); ours predict the omitted tests 3-6 x worse than the
+  // average over all (docs/cutting.md). Asserted: at least 2 x, in Fx and Fy.
+  std::cout << "omitted / all: fx " << r.netAverageOmitted.fxPct / r.netAverage.fxPct << ", fy "
+            << r.netAverageOmitted.fyPct / r.netAverage.fyPct << "\n";
+  EXPECT_GT(r.netAverageOmitted.fyPct, 2.0 * r.netAverage.fyPct);
+  EXPECT_GT(r.netAverageOmitted.fxPct, 2.0 * r.netAverage.fxPct);
 }
 
 TEST(Holdout, TooManyOmittedAndCancel) {

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <iostream>
 #include <regex>
 
 #include "control/neuro/neuro_weights.h"
@@ -53,6 +55,15 @@ TEST(NeuroSim, LearningCurvesOfTablesTwoAndThreeFall) {
     EXPECT_LT(it[9].contour.ise, pid.metrics.contour.ise) << name;
     EXPECT_LT(it[49].contour.ise, it[9].contour.ise) << name;
     EXPECT_LT(it[49].contour.peak, pid.metrics.contour.peak) << name;
+    // By factors: the paper's ISE falls to 0.70 (line) and 0.42 (circle) of the PID's
+    // after 10 passes and to 0.39 and 0.29 after 50 (Tables 2-3); ours to 0.38 / 0.64
+    // and 0.28 / 0.075 (docs/reproduction.md). Asserted with a margin: 10 passes at
+    // most 0.8 x the PID's, 50 passes at most half of it.
+    const double pidIse = pid.metrics.contour.ise;
+    std::cout << name << ": ISE 10 passes / PID = " << it[9].contour.ise / pidIse
+              << ", 50 passes / PID = " << it[49].contour.ise / pidIse << "\n";
+    EXPECT_LT(it[9].contour.ise, 0.8 * pidIse) << name;
+    EXPECT_LT(it[49].contour.ise, 0.5 * pidIse) << name;
     // The 10-pass preset is the first 10 passes of the 50-pass one.
     auto nn10 = test::run(test::preset(std::string(name) + "_nn10.json"));
     ASSERT_EQ(nn10.metrics.iterations.size(), 10u);
@@ -157,8 +168,19 @@ TEST(NeuroSim, ThreeAxesGetThreeOutputs) {
   auto pid = test::run(test::neuroScenario(helix, 60, "", 1, test::seed000Axes(true)));
   auto nn = test::run(test::neuroScenario(helix, 60, test::neuro(), 10, test::seed000Axes(true)));
   EXPECT_LT(nn.metrics.contour.ise, pid.metrics.contour.ise);
-  // The z axis is driven too: its effort differs from the PID-only run.
-  EXPECT_NE(nn.metrics.effortRms[2], pid.metrics.effortRms[2]);
+  // The z axis is driven too: the net's z output changes the z effort by a real amount
+  // (0.32 of its RMS here; an ulp passed the old EXPECT_NE) and lowers the z tracking
+  // error (to 0.64 of the PID's): asserted at least 0.1 and below 0.8.
+  ASSERT_EQ(nn.trace.size(), pid.trace.size());
+  double du = 0, u = 0;
+  for (std::size_t k = 0; k < nn.trace.size(); ++k) {
+    du += (nn.trace.u[2][k] - pid.trace.u[2][k]) * (nn.trace.u[2][k] - pid.trace.u[2][k]);
+    u += pid.trace.u[2][k] * pid.trace.u[2][k];
+  }
+  std::cout << "z: rms(u_nn - u_pid) / rms(u_pid) = " << std::sqrt(du / u) << ", z tracking rms nn / pid = "
+            << nn.metrics.tracking[2].rms / pid.metrics.tracking[2].rms << "\n";
+  EXPECT_GT(std::sqrt(du / u), 0.1);
+  EXPECT_LT(nn.metrics.tracking[2].rms, 0.8 * pid.metrics.tracking[2].rms);
 }
 
 TEST(NeuroSim, WithoutContourTermNoEstimatorIsNeeded) {

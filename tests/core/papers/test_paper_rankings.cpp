@@ -22,9 +22,12 @@ TEST(PaperRankings, Seed001Table3CircleModels) {
     EXPECT_LT(test::metric(m, est("circle", w)), test::metric(m, est("velocity", w))) << w;
     EXPECT_LT(test::metric(m, est("velocity", w)), test::metric(m, est("tangent", w))) << w;
   }
-  // The knot-point model's error is the chord sagitta, independent of the lag:
-  // within 30 % of the paper's 0.000063 mm.
-  EXPECT_NEAR(test::metric(m, est("knot_point", "peak_diff_mm")), 0.000063, 0.3 * 0.000063);
+  // The knot-point model's error is the sagitta of the chord between two knots,
+  // independent of the lag: (f T)^2 / (8 R) = (62 mm/s * 1 ms)^2 / (8 * 10 mm) =
+  // 4.805e-5 mm, exactly (the paper prints 0.000063 for its own discretisation).
+  const double sagitta = (62.0 * 0.001) * (62.0 * 0.001) / (8.0 * 10.0);
+  EXPECT_NEAR(sagitta, 4.805e-5, 1e-12);
+  EXPECT_NEAR(test::metric(m, est("knot_point", "peak_diff_mm")), sagitta, 0.01 * sagitta);
 }
 
 TEST(PaperRankings, Seed001Table4ParabolaModels) {

@@ -147,6 +147,16 @@ TEST(Imperfections, NoiseIsSeededGaussianAndRepeatable) {
   EXPECT_LT(std::abs(mean), 4 * sigma / std::sqrt(n));
   // The sample standard deviation of n normal draws has relative spread 1/sqrt(2n) = 0.5 %.
   EXPECT_NEAR(std::sqrt(var), sigma, 0.03 * sigma);
+  // Gaussian shape, not only its sigma: 68.27 % of the draws within 1 sigma and 95.45 %
+  // within 2 sigma (uniform noise of the same sigma gives 57.7 % and 100 %). A share
+  // of n = 20000 draws has a standard error of at most 0.35 %; 1.5 % is over 4 of them.
+  double in1 = 0, in2 = 0;
+  for (double x : a) {
+    in1 += std::abs(x) <= sigma ? 1.0 / n : 0.0;
+    in2 += std::abs(x) <= 2 * sigma ? 1.0 / n : 0.0;
+  }
+  EXPECT_NEAR(in1, 0.6827, 0.015);
+  EXPECT_NEAR(in2, 0.9545, 0.008);
   // Within one run, reset restarts the sequence.
   ImperfectPlant p(std::make_unique<Kinematic>(), imp(0, 0, sigma, 7), 1e-3);
   p.reset(1.0);

@@ -20,11 +20,12 @@ add_test(NAME gui_smoke_bad_file
          COMMAND gui_smoke $<TARGET_FILE:contourlab> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.json xy
                  ${CMAKE_CURRENT_BINARY_DIR}/smoke_bad.png --expect-error)
 set_tests_properties(gui_smoke_bad_file PROPERTIES LABELS display TIMEOUT 60)
-# Bad command-line values: the one-line error (the exit code, 2, is not checked by
-# PASS_REGULAR_EXPRESSION; the message is).
+# Bad command-line values: exit code 2 and the one-line error (both checked; ctest's
+# PASS_REGULAR_EXPRESSION alone would ignore the exit code).
 add_test(NAME gui_cli_bad_magnify
-         COMMAND contourlab ${PROJECT_SOURCE_DIR}/resources/scenarios/default.json --magnify 0
-                 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+         COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:contourlab>
+                 "-DARGS=${PROJECT_SOURCE_DIR}/resources/scenarios/default.json\;--magnify\;0\;--screenshot\;${CMAKE_CURRENT_BINARY_DIR}/never.png"
+                 -DEXIT=2 "-DMESSAGE=error: --magnify needs a number from 1 to 10000"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
 set_tests_properties(gui_cli_bad_magnify PROPERTIES LABELS widgets TIMEOUT 60
-                     ENVIRONMENT QT_QPA_PLATFORM=offscreen
-                     PASS_REGULAR_EXPRESSION "error: --magnify needs a number from 1 to 10000")
+                     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
