@@ -50,3 +50,16 @@ contourlab_build() {
   fi
   cmake --build "$build_dir" -j "$jobs"
 }
+
+# For fuzzing and the sanitizer builds only (packaging/fuzz.sh, .ci/run): clang and
+# libFuzzer are not needed for a normal build, so they are not in PACKAGES.
+FUZZ_PACKAGES=(clang libfuzzer-14-dev)
+
+contourlab_install_fuzz_packages() {
+  local saved=("${PACKAGES[@]}")
+  PACKAGES=("${FUZZ_PACKAGES[@]}")
+  local rc=0
+  contourlab_install_packages || rc=$?
+  PACKAGES=("${saved[@]}")
+  return $rc
+}
