@@ -9,7 +9,10 @@ namespace cl::gcode {
 
 namespace {
 
-constexpr int kMaxDepth = 64;  // nesting of brackets, functions and signs
+// Nesting of brackets, functions, signs and indirect parameters (##1 is one level
+// per '#'). Every recursive call below passes depth + 1 on, so the C++ stack used
+// by one value is bounded by this, whatever the line holds (docs/gcode.md).
+constexpr int kMaxDepth = 64;
 
 enum class Op { None, Pow, Mul, Div, Mod, Add, Sub, Eq, Ne, Gt, Ge, Lt, Le, And, Or, Xor };
 
@@ -116,7 +119,7 @@ double Evaluator::value(Cursor& c, int depth) {
     case '#': {
       int col = c.col();
       c.next();
-      return parameter(c, col);
+      return parameter(c, col, depth + 1);
     }
     case '-': c.next(); return -value(c, depth + 1);
     case '+': c.next(); return value(c, depth + 1);
@@ -249,9 +252,9 @@ double Evaluator::function(Cursor& c, int depth) {
   c.fail(col, "unknown function or word '" + shown + "' in a value");
 }
 
-int Evaluator::paramNumber(Cursor& c) {
+int Evaluator::paramNumber(Cursor& c, int depth) {
   int col = c.col();
-  double v = value(c, 1);
+  double v = value(c, depth + 1);
   if (!nearInteger(v)) c.fail(col, "parameter number must be an integer");
   long long i = std::llround(v);
   if (i < 1 || i >= kMaxParam)
@@ -275,14 +278,14 @@ std::string_view Evaluator::paramName(Cursor& c) {
   return name_;
 }
 
-double Evaluator::parameter(Cursor& c, int hashCol) {
+double Evaluator::parameter(Cursor& c, int hashCol, int depth) {
   if (c.peek() == '<') {
     std::string_view nm = paramName(c);
     double v = 0.0;
     if (!params_.named(nm, v)) c.fail(hashCol, "undefined parameter #<" + std::string(nm) + ">");
     return v;
   }
-  return params_.numbered(paramNumber(c));
+  return params_.numbered(paramNumber(c, depth));
 }
 
 }  // namespace cl::gcode

@@ -33,7 +33,7 @@ class Evaluator {
   // function or a signed real value.
   double real(Cursor& c) { return value(c, 0); }
   // After a '#' that starts a numbered reference: the parameter number.
-  int paramNumber(Cursor& c);
+  int paramNumber(Cursor& c) { return paramNumber(c, 0); }
   // At '<' after a '#': reads the name up to '>' (lower case, blanks removed).
   // The view stays valid until the next call.
   std::string_view paramName(Cursor& c);
@@ -46,7 +46,8 @@ class Evaluator {
   double binary(Cursor& c, int minPrec, int depth);
   double function(Cursor& c, int depth);
   double number(Cursor& c);
-  double parameter(Cursor& c, int hashCol);  // after the '#' at hashCol
+  double parameter(Cursor& c, int hashCol, int depth);  // after the '#' at hashCol
+  int paramNumber(Cursor& c, int depth);
 
   const ParamAccess& params_;
   std::string name_;

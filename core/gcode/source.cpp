@@ -153,6 +153,10 @@ void Source::indexOWords(bool blockDelete) {
       count_ = i;  // a closing '%' ends the program
       return;
     }
+    if (s.size() > kMaxLineLength)
+      throw InputError(SourceLoc{name_, static_cast<int>(i + 1), static_cast<int>(kMaxLineLength) + 1},
+                       "the line is " + std::to_string(s.size()) + " characters long; at most " +
+                           std::to_string(kMaxLineLength) + " are allowed (LinuxCNC's limit)");
     if (!blankLine(s)) seenCode = true;
     Cursor c(s, &name_, static_cast<int>(i + 1));
     char ch = c.peek();
@@ -187,7 +191,18 @@ int Source::findSub(std::string_view label) const {
 }
 
 void Source::matchStructures() {
-  std::vector<int> stack;  // open structures: sub, if chain (its latest member), while, do, repeat
+  // One pass with a stack of the open structures: sub, if chain (its latest
+  // member), while, do, repeat. Every question below is answered in O(1) (plus a
+  // hash of the label), so the pass is linear in the number of O-words however
+  // deep they nest: the subs and the loops of each label have their own stacks of
+  // stack positions, and an endif reaches its chain through the chain's head.
+  struct Open {
+    int k;     // index into olines_
+    int head;  // if-chain members: the chain's 'if'
+  };
+  std::vector<Open> stack;
+  std::vector<std::size_t> subAt;  // stack positions of the open subs
+  std::unordered_map<std::string, std::vector<std::size_t>> loopAt;  // label -> stack positions of open loops
   auto where = [&](int k) {
     const OLine& o = olines_[static_cast<std::size_t>(k)];
     return "o" + o.label + " " + oKindName(o.kind) + " (line " + std::to_string(o.line + 1) + ")";
@@ -196,53 +211,62 @@ void Source::matchStructures() {
     const OLine& o = olines_[static_cast<std::size_t>(k)];
     throw InputError(SourceLoc{name_, static_cast<int>(o.line + 1), o.labelCol}, msg);
   };
-  auto isLoop = [&](int k) {
-    OKind t = olines_[static_cast<std::size_t>(k)].kind;
-    return t == OKind::While || t == OKind::Do || t == OKind::Repeat;
+  auto push = [&](int k, int head = -1) {
+    const OLine& o = olines_[static_cast<std::size_t>(k)];
+    if (o.kind == OKind::Sub) subAt.push_back(stack.size());
+    if (o.kind == OKind::While || o.kind == OKind::Do || o.kind == OKind::Repeat)
+      loopAt[o.label].push_back(stack.size());
+    stack.push_back(Open{k, head});
+  };
+  auto pop = [&]() {
+    const OLine& o = olines_[static_cast<std::size_t>(stack.back().k)];
+    if (o.kind == OKind::Sub) subAt.pop_back();
+    if (o.kind == OKind::While || o.kind == OKind::Do || o.kind == OKind::Repeat) loopAt[o.label].pop_back();
+    Open t = stack.back();
+    stack.pop_back();
+    return t;
   };
   auto closeTop = [&](int k, std::initializer_list<OKind> opens, const char* what) {
     OLine& o = olines_[static_cast<std::size_t>(k)];
     if (stack.empty()) fail(k, "o" + o.label + " " + oKindName(o.kind) + " without " + what);
-    int t = stack.back();
+    int t = stack.back().k;
     OLine& top = olines_[static_cast<std::size_t>(t)];
     bool kindOk = std::find(opens.begin(), opens.end(), top.kind) != opens.end();
     if (!kindOk || top.label != o.label)
       fail(k, "o" + o.label + " " + oKindName(o.kind) + " does not match the open " + where(t));
-    stack.pop_back();
-    return t;
+    return pop();
   };
 
   for (int k = 0; k < static_cast<int>(olines_.size()); ++k) {
     OLine& o = olines_[static_cast<std::size_t>(k)];
     switch (o.kind) {
       case OKind::Sub: {
-        for (int s : stack)
-          if (olines_[static_cast<std::size_t>(s)].kind == OKind::Sub)
-            fail(k, "subroutine o" + o.label + " is defined inside " + where(s));
+        if (!subAt.empty()) fail(k, "subroutine o" + o.label + " is defined inside " + where(stack[subAt.back()].k));
         if (!subs_.emplace(o.label, k).second)
           fail(k, "subroutine o" + o.label + " is defined twice (first at line " +
                       std::to_string(olines_[static_cast<std::size_t>(subs_[o.label])].line + 1) + ")");
-        stack.push_back(k);
+        push(k);
         break;
       }
       case OKind::Endsub: {
-        int s = closeTop(k, {OKind::Sub}, "a matching sub");
+        int s = closeTop(k, {OKind::Sub}, "a matching sub").k;
         olines_[static_cast<std::size_t>(s)].partner = k;
         olines_[static_cast<std::size_t>(s)].end = k;
         o.partner = s;
         break;
       }
       case OKind::If:
+        push(k, k);
+        break;
       case OKind::Do:
       case OKind::Repeat:
-        stack.push_back(k);
+        push(k);
         break;
       case OKind::While: {
         if (!stack.empty()) {
-          OLine& top = olines_[static_cast<std::size_t>(stack.back())];
+          OLine& top = olines_[static_cast<std::size_t>(stack.back().k)];
           if (top.kind == OKind::Do && top.label == o.label) {
-            int d = stack.back();
-            stack.pop_back();
+            int d = pop().k;
             o.closesDo = true;
             o.partner = d;
             top.partner = k;
@@ -250,40 +274,36 @@ void Source::matchStructures() {
             break;
           }
         }
-        stack.push_back(k);
+        push(k);
         break;
       }
       case OKind::Elseif:
       case OKind::Else: {
-        int prev = closeTop(k, {OKind::If, OKind::Elseif}, "an open if");
-        olines_[static_cast<std::size_t>(prev)].partner = k;
-        stack.push_back(k);
+        Open prev = closeTop(k, {OKind::If, OKind::Elseif}, "an open if");
+        olines_[static_cast<std::size_t>(prev.k)].partner = k;
+        push(k, prev.head);
         break;
       }
       case OKind::Endif: {
-        int prev = closeTop(k, {OKind::If, OKind::Elseif, OKind::Else}, "an open if");
-        olines_[static_cast<std::size_t>(prev)].partner = k;
-        // Walk back to the 'if' to give every chain member its endif.
-        for (int m = k - 1; m >= 0; --m) {
+        Open prev = closeTop(k, {OKind::If, OKind::Elseif, OKind::Else}, "an open if");
+        olines_[static_cast<std::size_t>(prev.k)].partner = k;
+        // Give every chain member its endif, following the chain from its 'if'.
+        for (int m = prev.head; m != k;) {
           OLine& x = olines_[static_cast<std::size_t>(m)];
-          if (x.label != o.label) continue;
-          if (x.kind == OKind::If || x.kind == OKind::Elseif || x.kind == OKind::Else) {
-            if (x.end >= 0) continue;  // an earlier, finished chain with the same label
-            x.end = k;
-            if (x.kind == OKind::If) break;
-          }
+          x.end = k;
+          m = x.partner;
         }
         break;
       }
       case OKind::Endwhile: {
-        int w = closeTop(k, {OKind::While}, "an open while");
+        int w = closeTop(k, {OKind::While}, "an open while").k;
         olines_[static_cast<std::size_t>(w)].partner = k;
         olines_[static_cast<std::size_t>(w)].end = k;
         o.partner = w;
         break;
       }
       case OKind::Endrepeat: {
-        int r = closeTop(k, {OKind::Repeat}, "an open repeat");
+        int r = closeTop(k, {OKind::Repeat}, "an open repeat").k;
         olines_[static_cast<std::size_t>(r)].partner = k;
         olines_[static_cast<std::size_t>(r)].end = k;
         o.partner = r;
@@ -291,24 +311,19 @@ void Source::matchStructures() {
       }
       case OKind::Break:
       case OKind::Continue: {
-        for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
-          const OLine& s = olines_[static_cast<std::size_t>(*it)];
-          if (s.kind == OKind::Sub) break;
-          if (isLoop(*it) && s.label == o.label) {
-            o.partner = *it;
-            break;
-          }
-        }
+        // The innermost open loop of this label, unless a sub opened after it.
+        auto it = loopAt.find(o.label);
+        if (it != loopAt.end() && !it->second.empty() && (subAt.empty() || it->second.back() > subAt.back()))
+          o.partner = stack[it->second.back()].k;
         if (o.partner < 0)
           fail(k, "o" + o.label + " " + oKindName(o.kind) + " is not inside a loop o" + o.label);
         break;
       }
       case OKind::Return: {
-        for (auto it = stack.rbegin(); it != stack.rend(); ++it)
-          if (olines_[static_cast<std::size_t>(*it)].kind == OKind::Sub) {
-            if (olines_[static_cast<std::size_t>(*it)].label == o.label) o.partner = *it;
-            break;
-          }
+        if (!subAt.empty()) {
+          int s = stack[subAt.back()].k;
+          if (olines_[static_cast<std::size_t>(s)].label == o.label) o.partner = s;
+        }
         if (o.partner < 0) fail(k, "o" + o.label + " return is not inside subroutine o" + o.label);
         break;
       }
@@ -317,7 +332,7 @@ void Source::matchStructures() {
     }
   }
   if (!stack.empty()) {
-    int k = stack.back();
+    int k = stack.back().k;
     const OLine& o = olines_[static_cast<std::size_t>(k)];
     const char* closer = "end";
     switch (o.kind) {

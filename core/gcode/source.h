@@ -33,11 +33,17 @@ struct OLine {
   bool closesDo = false; // a 'while' that closes a 'do'
 };
 
+// The longest line accepted, in bytes without the line end: LinuxCNC's LINELEN
+// (rs274ngc's read_text refuses longer lines). It bounds the work one line can
+// cause (expression depth, words) and keeps us compatible both ways.
+constexpr std::size_t kMaxLineLength = 256;
+
 class Source {
  public:
   // Splits `text` into lines and indexes its O-words. Structure errors (an
   // endif without if, a loop that is never closed, ...) are InputError at the
-  // offending word. With blockDelete, lines starting with '/' are skipped.
+  // offending word; a line longer than kMaxLineLength is an error at its first
+  // extra column. With blockDelete, lines starting with '/' are skipped.
   Source(std::string name, std::string text, bool blockDelete);
 
   const std::string& name() const { return name_; }

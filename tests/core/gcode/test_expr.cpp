@@ -164,5 +164,15 @@ TEST_F(ExprTest, Errors) {
             "error: t.ngc:7:34: expression nested too deeply");
 }
 
+// Indirect parameters recurse too (each '#' reads the number of the next): 30,000
+// of them overflowed the C++ stack before they shared the depth limit.
+TEST_F(ExprTest, IndirectParametersShareTheDepthLimit) {
+  params.num[1] = 1.0;
+  EXPECT_EQ(eval("###1"), 1.0);
+  EXPECT_EQ(error(std::string(30000, '#') + "1"), "error: t.ngc:7:34: expression nested too deeply");
+  EXPECT_EQ(error("[" + std::string(30000, '#') + "1]"), "error: t.ngc:7:34: expression nested too deeply");
+  EXPECT_EQ(error(std::string(30000, '-') + "1"), "error: t.ngc:7:66: expression nested too deeply");
+}
+
 }  // namespace
 }  // namespace cl::gcode
