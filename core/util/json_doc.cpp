@@ -21,10 +21,50 @@ std::string jsonPointerEscape(std::string_view key) {
 
 // ---------------------------------------------------------------- JsonDoc
 
+namespace {
+
+// Offset of the first '[' or '{' that opens a container deeper than `limit`, or
+// npos. One pass over the text, skipping strings (with their escapes); the text may
+// be invalid JSON (the parser reports that afterwards).
+std::size_t tooDeep(const std::string& t, int limit) {
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    char c = t[k];
+    if (inString) {
+      if (c == '\\') ++k;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    switch (c) {
+      case '"': inString = true; break;
+      case '[':
+      case '{':
+        if (++depth > limit) return k;
+        break;
+      case ']':
+      case '}':
+        if (depth > 0) --depth;
+        break;
+      default: break;
+    }
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 std::shared_ptr<JsonDoc> JsonDoc::parse(std::string text, std::string fileName) {
   auto doc = std::shared_ptr<JsonDoc>(new JsonDoc());
   doc->text_ = std::move(text);
   doc->fileName_ = std::move(fileName);
+  // Refused before nlohmann sees it: its values nest by recursion (a deep document
+  // overflows the stack when destroyed), and every value's position is kept under
+  // its JSON pointer, whose length grows with the depth (quadratic memory).
+  if (std::size_t off = tooDeep(doc->text_, kMaxJsonDepth); off != std::string::npos) {
+    doc->buildLineStarts();
+    throw InputError(doc->locOf(off), "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  }
   try {
     doc->json_ = Json::parse(doc->text_, nullptr, /*allow_exceptions=*/true,
                              /*ignore_comments=*/false);

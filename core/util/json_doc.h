@@ -64,9 +64,14 @@ class JsonNode {
   std::string pointer_;
 };
 
+// Deepest nesting of arrays and objects a document may have (a scenario needs
+// about 6); deeper text is refused at the first bracket beyond it, in linear time.
+constexpr int kMaxJsonDepth = 256;
+
 class JsonDoc {
  public:
-  // Parses `text`; a syntax error becomes InputError at its line and column.
+  // Parses `text`; a syntax error, or nesting deeper than kMaxJsonDepth, becomes
+  // InputError at its line and column.
   static std::shared_ptr<JsonDoc> parse(std::string text, std::string fileName);
   // Reads and parses a file; an unreadable file is an InputError naming it.
   static std::shared_ptr<JsonDoc> load(const std::string& path);

@@ -57,3 +57,20 @@ TEST(JsonDoc, TypedReadsFailWithTheKeyName) {
     EXPECT_NE(e.message().find("k must be a number"), std::string::npos) << e.message();
   }
 }
+
+// 100,000 nested arrays took 13 GB (every value's pointer is kept, and its length
+// grows with the depth) and could overflow the stack: refused up front, at the
+// bracket that goes one level too deep, brackets inside strings not counted.
+TEST(JsonDoc, NestingDeeperThanTheLimitIsRefusedAtItsBracket) {
+  std::string ok = "{\"s\": \"[[[[\\\"[[\", \"a\": " + std::string(kMaxJsonDepth - 1, '[') +
+                   std::string(kMaxJsonDepth - 1, ']') + "}";
+  EXPECT_NO_THROW(JsonDoc::parse(ok, "ok.json"));
+  std::string deep = "{\"a\":\n  " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  try {
+    JsonDoc::parse(deep, "deep.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(), "error: deep.json:2:" + std::to_string(2 + kMaxJsonDepth) + ": JSON nested deeper than " +
+                                 std::to_string(kMaxJsonDepth) + " levels");
+  }
+}
