@@ -6,9 +6,24 @@
 // lengths at the cuts are stored, so lengthAt(u) is one 16-point rule over part of
 // one converged interval, and paramAt(s) is a binary search followed by
 // bracketed Newton steps (ds/du = speed).
+//
+// Work budget. The speed of a piece is computed from differences of its control
+// points, so it carries rounding noise of about eps * |points| / |differences|
+// relative (1e-13 for a G5.1 control point 0.02 mm off a point at 10 mm, 1e-10
+// for a million control points 0.01 mm apart 10 m from the origin): below that
+// level halving cannot make the rules agree, and once walked every branch to depth
+// 30 (2^30 intervals: a hang and gigabytes). So halving also stops
+//  - at the noise floor: when the disagreement no longer shrinks (it falls by many
+//    orders per halving while the rule converges, by 4x at a kink of the speed);
+//  - at depth 30, and after kRefineBudgetPerBreak stored intervals per break
+//    interval on average (at least kRefineBudgetMin in all);
+//  - at once when the speed is not finite (a degenerate piece).
+// The fallback keeps the interval's two 16-point halves: the error is then at the
+// noise level of the speed itself, which no quadrature can beat.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -21,12 +36,19 @@ class ArcLengthTable {
   ArcLengthTable() = default;
 
   // speed(u) = |C'(u)|; `breaks` sorted, first = u0, last = u1.
+  static constexpr std::size_t kRefineBudgetPerBreak = 64;
+  static constexpr std::size_t kRefineBudgetMin = 1 << 16;
+
   template <class Speed>
   void build(Speed&& speed, const std::vector<double>& breaks) {
     cut_.assign(1, breaks.front());
     cum_.assign(1, 0.0);
+    budget_ = std::max(kRefineBudgetMin, kRefineBudgetPerBreak * breaks.size());
+    cut_.reserve(2 * breaks.size());
+    cum_.reserve(2 * breaks.size());
     for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-      if (breaks[i + 1] > breaks[i]) refine(speed, breaks[i], breaks[i + 1], 0);
+      if (breaks[i + 1] > breaks[i])
+        refine(speed, breaks[i], breaks[i + 1], integrate(gauss16(), speed, breaks[i], breaks[i + 1]), 0, kInf);
     }
   }
 
@@ -79,9 +101,8 @@ class ArcLengthTable {
   }
 
   template <class Speed>
-  void refine(Speed& speed, double a, double b, int depth) {
+  void refine(Speed& speed, double a, double b, double whole, int depth, double parentDiff) {
     double m = 0.5 * (a + b);
-    double whole = integrate(gauss16(), speed, a, b);
     if (!(m > a && m < b)) {
       cut_.push_back(b);
       cum_.push_back(cum_.back() + whole);
@@ -90,20 +111,24 @@ class ArcLengthTable {
     double left = integrate(gauss16(), speed, a, m);
     double right = integrate(gauss16(), speed, m, b);
     double halves = left + right;
-    // 2e-14 relative is well above the rounding noise of a 16-term sum, so the
-    // halving always stops; the stored halves are then far below 1e-12 relative.
-    if (depth >= 30 || std::fabs(whole - halves) <= 2e-14 * halves + 1e-300) {
+    double diff = std::fabs(whole - halves);
+    // 2e-14 relative is well above the rounding noise of a 16-term sum; the
+    // stored halves are then far below 1e-12 relative.
+    bool settled = diff <= 2e-14 * halves + 1e-300;
+    bool noiseFloor = depth >= 2 && diff > 0.5 * parentDiff;
+    if (settled || noiseFloor || depth >= 30 || !std::isfinite(halves) || cut_.size() >= budget_) {
       cut_.push_back(m);
       cum_.push_back(cum_.back() + left);
       cut_.push_back(b);
       cum_.push_back(cum_.back() + right);
       return;
     }
-    refine(speed, a, m, depth + 1);
-    refine(speed, m, b, depth + 1);
+    refine(speed, a, m, left, depth + 1, diff);
+    refine(speed, m, b, right, depth + 1, diff);
   }
 
   std::vector<double> cut_, cum_;
+  std::size_t budget_ = kRefineBudgetMin;
 };
 
 }  // namespace cl::geo::detail

@@ -52,7 +52,10 @@ class SplineCurve final : public Curve {
         hi = hi.cwiseMax(x);
       }
     });
-    arc_.build([this](double u) { return speed(u); }, ua_);
+    // The table walks the pieces in order: the hinted speed finds each node's piece
+    // without a binary search over all of them (a million-point B-spline).
+    std::size_t hint = 0;
+    arc_.build([this, &hint](double u) { return speed(u, hint); }, ua_);
     for (std::size_t k = 1; k < n; ++k) {
       Vec3 pl, dl, pr, dr;
       bezierEval(piece(k - 1), p_, 1.0, pl, &dl, nullptr);
