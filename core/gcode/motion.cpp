@@ -6,6 +6,7 @@
 
 #include "gcode/interp.h"
 #include "gcode/spline_math.h"
+#include "gcode/summary.h"
 
 namespace cl::gcode {
 
@@ -37,6 +38,12 @@ Axes planeAxes(Plane p) {
 }
 const char* planeCode(Plane p) { return p == Plane::XY ? "G17" : p == Plane::ZX ? "G18" : "G19"; }
 const char* planeLabel(Plane p) { return p == Plane::XY ? "XY" : p == Plane::ZX ? "XZ" : "YZ"; }
+
+std::string fmtG(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 std::string fmt4(double v) {
   char buf[48];
@@ -79,6 +86,14 @@ Vec3 Interp::endPoint(const Block& b, bool machine, const Cursor& c) const {
     else if (modal_.incremental) e[k] = pos_[k] + v;
     else e[k] = v + off[k];
   }
+  // As for scenario paths: beyond +-1e9 mm lengths and distances lose every digit.
+  for (int k = 0; k < 3; ++k)
+    if (!(std::fabs(e[k]) <= 1e9)) {
+      char l = static_cast<char>('x' + k);
+      c.fail(b.has(l) ? b[l].col : 1, std::string(1, static_cast<char>('X' + k)) + " = " + fmtG(e[k]) +
+                                          " mm (machine) is beyond the reach of a path: coordinates are limited to "
+                                          "+-1e+09 mm");
+    }
   return e;
 }
 
@@ -188,6 +203,7 @@ void Interp::arc(bool ccw, const Block& b, const Cursor& c, int col) {
   double u = unit();
   Eigen::Vector2d s(pos_[ax.a1], pos_[ax.a2]), e(end[ax.a1], end[ax.a2]), ctr;
   double chord = (e - s).norm();
+  double endRadius = 0.0;  // a spiral's radius at the end (0 = a circle)
   const char* un = modal_.inch ? "inch" : "mm";
   if (radius) {
     int rcol = b['r'].col;
@@ -216,17 +232,17 @@ void Interp::arc(bool ccw, const Block& b, const Cursor& c, int col) {
     ctr = modal_.arcAbsolute ? Eigen::Vector2d(i1 + off[ax.a1], i2 + off[ax.a2]) : s + Eigen::Vector2d(i1, i2);
     double r1 = (s - ctr).norm(), r2 = (e - ctr).norm();
     if (r1 < kRadiusTolMm || r2 < kRadiusTolMm) c.fail(col, std::string(gn) + ": zero-radius arc");
+    // LinuxCNC (interp_arc.cc) refuses the arc only when the radii differ by more
+    // than 100 times the absolute tolerance, or by more than the absolute
+    // tolerance *and* 0.1 % of the radius; otherwise it cuts a spiral about the
+    // programmed centre, which is what the move describes (radiusEnd below).
     double err = std::fabs(r1 - r2), tol = modal_.inch ? kArcAbsTolInch * 25.4 : kArcAbsTolMm;
-    if (err > tol || err / std::max(r1, r2) > kArcRelTol)
+    if (err > 100.0 * tol || (err > tol && err / std::max(r1, r2) > kArcRelTol))
       c.fail(col, std::string(gn) + " end point is not on the arc: radius " + fmt4(r1 / u) + " at the start, " +
                       fmt4(r2 / u) + " at the end (" + un + "); LinuxCNC allows " + fmt4(tol / u) + " " + un +
-                      " and 0.1 %");
-    // Make the arc exact: move the centre onto the chord's bisector (by at most
-    // the tolerance above) so that it passes through both end points.
-    if (chord > 1e-9) {
-      Eigen::Vector2d dir = (e - s) / chord, mid = (s + e) / 2.0;
-      ctr -= (ctr - mid).dot(dir) * dir;
-    }
+                      " or 0.1 % of the radius, and never more than " + fmt4(100.0 * tol / u));
+    // Differences within rounding (1e-12 relative) stay a circle.
+    if (chord > 1e-9 && err > 1e-12 * std::max(r1, r2)) endRadius = r2;
   }
   double rad = (s - ctr).norm();
   double a0 = std::atan2(s.y() - ctr.y(), s.x() - ctr.x());
@@ -241,8 +257,7 @@ void Interp::arc(bool ccw, const Block& b, const Cursor& c, int col) {
     sweep = std::fabs(d) + 2.0 * kPi * (turns - 1);
   }
   double rise = end[ax.n] - pos_[ax.n];
-  double length = std::hypot(rad * sweep, rise);
-  double feed = feedFor(b, c, col, gn, length);
+  double length = std::hypot((endRadius > 0.0 ? 0.5 * (rad + endRadius) : rad) * sweep, rise);
   Move m;
   m.kind = MoveKind::Arc;
   m.plane = modal_.plane;
@@ -250,14 +265,16 @@ void Interp::arc(bool ccw, const Block& b, const Cursor& c, int col) {
   m.file = static_cast<std::uint16_t>(src_);
   m.line = static_cast<int>(line_ + 1);
   m.turns = static_cast<std::uint16_t>(turns);
-  m.feed = feed;
   m.from = pos_;
   m.to = end;
   m.center = pos_;
   m.center[ax.a1] = ctr.x();
   m.center[ax.a2] = ctr.y();
   m.radius = rad;
+  m.radiusEnd = endRadius;
   m.sweep = ccw ? sweep : -sweep;
+  if (endRadius > 0.0) length = moveLength(out_, m);  // the spiral's exact length
+  m.feed = feedFor(b, c, col, gn, length);
   out_.moves.push_back(m);
   pos_ = end;
 }

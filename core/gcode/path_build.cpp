@@ -47,6 +47,7 @@ std::unique_ptr<geo::Curve> makeMoveCurve(const Program& p, const Move& m) {
       a.start = startAngle(m, f);
       a.sweep = m.sweep;
       a.rise = m.to[f.n] - m.from[f.n];
+      a.endRadius = m.radiusEnd;
       return geo::makeArc(a);
     }
     case MoveKind::Spline: {
@@ -68,7 +69,7 @@ std::unique_ptr<geo::Curve> buildPath(const Program& p, const BuildOptions& o) {
     }
   std::size_t begin = 0, end = mv.size();
   if (o.rapids == BuildOptions::Rapids::Skip) {
-    if (first == mv.size()) throw InputError(SourceLoc{o.fileForErrors, 0, 0}, "the program has no feed moves to follow");
+    if (first == mv.size()) throw InputError(SourceLoc{o.fileForErrors, 1, 1}, "the program has no feed moves to follow");
     begin = first;
     end = last + 1;
     if (o.chain != BuildOptions::Chain::All) {
@@ -95,7 +96,7 @@ std::unique_ptr<geo::Curve> buildPath(const Program& p, const BuildOptions& o) {
       end = bestE;
     }
   } else if (mv.empty()) {
-    throw InputError(SourceLoc{o.fileForErrors, 0, 0}, "the program has no moves");
+    throw InputError(SourceLoc{o.fileForErrors, 1, 1}, "the program has no moves");
   }
   std::vector<std::unique_ptr<geo::Curve>> pieces;
   std::vector<geo::SegmentInfo> info;
@@ -106,7 +107,7 @@ std::unique_ptr<geo::Curve> buildPath(const Program& p, const BuildOptions& o) {
     try {
       pieces.push_back(makeMoveCurve(p, m));
     } catch (const geo::GeometryError& e) {
-      throw InputError(SourceLoc{p.files.empty() ? o.fileForErrors : p.files[m.file], m.line, 0}, e.what());
+      throw InputError(SourceLoc{p.files.empty() ? o.fileForErrors : p.files[m.file], std::max(m.line, 1), 1}, e.what());
     }
     geo::SegmentInfo si;
     si.kind = m.kind == MoveKind::Rapid ? geo::SegmentInfo::Kind::Rapid : geo::SegmentInfo::Kind::Feed;
@@ -120,7 +121,7 @@ std::unique_ptr<geo::Curve> buildPath(const Program& p, const BuildOptions& o) {
     // index() names the later piece of a bad joint.
     std::size_t k = begin + static_cast<std::size_t>(std::max(0, e.index()));
     const Move& m = mv[std::min(k, end - 1)];
-    throw InputError(SourceLoc{p.files.empty() ? o.fileForErrors : p.files[m.file], m.line, 0}, e.what());
+    throw InputError(SourceLoc{p.files.empty() ? o.fileForErrors : p.files[m.file], std::max(m.line, 1), 1}, e.what());
   }
 }
 

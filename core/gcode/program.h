@@ -21,7 +21,7 @@ enum class MoveKind : std::uint8_t { Rapid, Line, Arc, Spline };
 // XY about +Z, ZX (G18: first axis Z, second X) about +Y, YZ about +X.
 enum class Plane : std::uint8_t { XY, ZX, YZ };
 
-// 112 bytes: a million-line program holds a million of these.
+// 120 bytes: a million-line program holds a million of these.
 struct Move {
   MoveKind kind = MoveKind::Line;
   Plane plane = Plane::XY;  // arcs only
@@ -34,7 +34,8 @@ struct Move {
   Vec3 from = Vec3::Zero();
   Vec3 to = Vec3::Zero();
   Vec3 center = Vec3::Zero();  // arcs: centre in the plane of `from`
-  double radius = 0.0;         // arcs
+  double radius = 0.0;         // arcs (at the start)
+  double radiusEnd = 0.0;      // arcs: LinuxCNC's spiral, radius linear in the angle up to this; 0 = a circle
   double sweep = 0.0;          // arcs: signed angle in rad (> 0 counter-clockwise)
 };
 

@@ -78,6 +78,7 @@ void writeSegments(std::ostream& os, const Program& p) {
       o += ",\"plane\":\"";
       o += planeName(m.plane);
       o += "\",\"radius\":" + jsonNumber(m.radius);
+      if (m.radiusEnd > 0.0) o += ",\"end_radius\":" + jsonNumber(m.radiusEnd);
       o += ",\"turns\":" + std::to_string(m.turns);
       o += ",\"sweep_deg\":" + jsonNumber(m.sweep * 180.0 / std::numbers::pi);
     }

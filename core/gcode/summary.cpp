@@ -4,6 +4,7 @@
 #include <numbers>
 #include <vector>
 
+#include "gcode/path_build.h"
 #include "gcode/spline_math.h"
 
 namespace cl::gcode {
@@ -45,6 +46,7 @@ double moveLength(const Program& p, const Move& m) {
     case MoveKind::Line: return (m.to - m.from).norm();
     case MoveKind::Arc: {
       Frame f = planeFrame(m.plane);
+      if (m.radiusEnd > 0.0) return makeMoveCurve(p, m)->length();  // a spiral: closed form in core/geometry
       return std::hypot(m.radius * m.sweep, m.to[f.n] - m.from[f.n]);
     }
     case MoveKind::Spline: return splineLength(p.splines[m.spline]);
@@ -87,8 +89,12 @@ Summary summarize(const Program& p, double rapidMmS, double defaultFeedMmS) {
                                  : std::fmod(a0 - th + 8 * std::numbers::pi, 2 * std::numbers::pi);
           if (d > std::fabs(m.sweep)) continue;
           Vec3 pt = m.center;
-          pt[f.a1] += m.radius * std::cos(th);
-          pt[f.a2] += m.radius * std::sin(th);
+          // A spiral's radius at that angle (its true extreme is within k^2 / (2 r)
+          // of this, k = the radius change per radian: below 1e-6 mm for
+          // LinuxCNC's tolerances).
+          double r = m.radiusEnd > 0.0 ? m.radius + (m.radiusEnd - m.radius) * d / std::fabs(m.sweep) : m.radius;
+          pt[f.a1] += r * std::cos(th);
+          pt[f.a2] += r * std::sin(th);
           pt[f.n] = m.from[f.n] + (m.to[f.n] - m.from[f.n]) * d / std::fabs(m.sweep);
           grow(s, pt, first);
         }

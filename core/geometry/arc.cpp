@@ -236,6 +236,10 @@ std::vector<Vec3> Arc::polyline(double tol) const {
 
 }  // namespace
 
+namespace detail {
+std::unique_ptr<Curve> makeSpiral(const ArcSpec& s);  // spiral.cpp
+}
+
 std::unique_ptr<Curve> makeArc(const ArcSpec& s) {
   if (!s.center.allFinite()) throw GeometryError("center must be finite", "center");
   if (!(std::isfinite(s.radius) && s.radius > 0.0))
@@ -244,6 +248,8 @@ std::unique_ptr<Curve> makeArc(const ArcSpec& s) {
   if (!(std::isfinite(s.sweep) && s.sweep != 0.0))
     throw GeometryError("sweep must be nonzero (got " + detail::num(s.sweep) + ")", "sweep");
   if (!std::isfinite(s.rise)) throw GeometryError("rise must be finite", "rise");
+  if (!(std::isfinite(s.endRadius) && s.endRadius >= 0.0))
+    throw GeometryError("end radius must be >= 0 (got " + detail::num(s.endRadius) + ")", "end_radius");
   if (!s.e1.allFinite() || !s.e2.allFinite() || std::fabs(s.e1.norm() - 1.0) > 1e-9 ||
       std::fabs(s.e2.norm() - 1.0) > 1e-9 || std::fabs(s.e1.dot(s.e2)) > 1e-9)
     throw GeometryError("plane axes e1 and e2 must be orthonormal", "plane");
@@ -251,6 +257,7 @@ std::unique_ptr<Curve> makeArc(const ArcSpec& s) {
   // Remove the last rounding of the axes so the frame is orthonormal to 1 ulp.
   exact.e1 = s.e1.normalized();
   exact.e2 = (s.e2 - s.e2.dot(exact.e1) * exact.e1).normalized();
+  if (exact.endRadius > 0.0 && exact.endRadius != exact.radius) return detail::makeSpiral(exact);
   return std::make_unique<Arc>(exact);
 }
 

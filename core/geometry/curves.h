@@ -19,6 +19,10 @@ std::unique_ptr<Curve> makeLine(const Vec3& from, const Vec3& to);
 // for phi from `start` to `start + sweep` (sweep > 0 is counter-clockwise about e1 x e2).
 // u is the angle travelled: u in [0, |sweep|], phi = start + sign(sweep) u; the
 // rise is linear in u. kind() is "helix" when rise != 0, else "arc".
+// With endRadius > 0 and != radius the radius changes linearly with u from
+// `radius` to `endRadius` (the spiral LinuxCNC cuts for an I/J/K arc whose end is
+// not exactly on the circle); kind() is then "spiral", with exact arc length and
+// nearest point (core/geometry/spiral.cpp).
 struct ArcSpec {
   Vec3 center = Vec3::Zero();
   Vec3 e1 = Vec3::UnitX();
@@ -27,6 +31,7 @@ struct ArcSpec {
   double start = 0.0;  // rad
   double sweep = 0.0;  // rad, signed, nonzero
   double rise = 0.0;   // mm along e1 x e2 over the whole sweep (helix)
+  double endRadius = 0.0;  // mm at the end; 0 = radius (a circle)
 };
 std::unique_ptr<Curve> makeArc(const ArcSpec& spec);
 

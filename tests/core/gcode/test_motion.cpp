@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gcode/path_build.h"
 #include "gcode/spline_math.h"
 #include "gcode_test_util.h"
 
@@ -96,25 +97,58 @@ TEST(Arcs, CentreModesAndIncrements) {
 }
 
 TEST(Arcs, LinuxCncTolerance) {
-  // mm: 0.028284 mm (2 * 0.01 * sqrt 2) and 0.1 % of the radius.
+  // LinuxCNC (interp_arc.cc) refuses an I/J/K arc only when the radii differ by
+  // more than 100 x 0.028284 mm (2 * 0.01 * sqrt 2), or by more than 0.028284 mm
+  // AND more than 0.1 % of the radius. Everything else runs, as a spiral about the
+  // programmed centre.
   Program ok = run("G0 X100 Y0\nF60\nG3 X0 Y100.025 I-100 J0\n");
   const Move& m = ok.moves[1];
-  EXPECT_NEAR((m.from - m.center).norm(), (m.to - m.center).norm(), 1e-9);  // made exact
-  // Moved onto the chord's bisector, by about half the 0.025 mm mismatch.
-  EXPECT_NEAR(m.center.x(), -0.0125, 1e-5);
-  EXPECT_NEAR(m.center.y(), 0.0125, 1e-5);
-  EXPECT_EQ(err("G0 X100 Y0\nF60\nG3 X0 Y100.03 I-100 J0\n"),
-            "error: p.ngc:3:1: G3 end point is not on the arc: radius 100.0000 at the start, 100.0300 at the end "
-            "(mm); LinuxCNC allows 0.0283 mm and 0.1 %");
-  EXPECT_EQ(run("G0 X10 Y0\nF60\nG3 X0 Y10.009 I-10\n").moves.size(), 2u);  // 0.09 %
-  EXPECT_EQ(err("G0 X10 Y0\nF60\nG3 X0 Y10.011 I-10\n"),  // 0.11 %
-            "error: p.ngc:3:1: G3 end point is not on the arc: radius 10.0000 at the start, 10.0110 at the end "
-            "(mm); LinuxCNC allows 0.0283 mm and 0.1 %");
+  EXPECT_TRUE(near3(m.center, Vec3(0, 0, 0)));  // the programmed centre, not moved
+  EXPECT_DOUBLE_EQ(m.radius, 100.0);
+  EXPECT_NEAR(m.radiusEnd, 100.025, 1e-9);
+  // 0.03 mm is beyond the absolute tolerance but only 0.03 % of the radius: runs.
+  EXPECT_NEAR(run("G0 X100 Y0\nF60\nG3 X0 Y100.03 I-100 J0\n").moves[1].radiusEnd, 100.03, 1e-9);
+  // 0.011 mm on a 10 mm arc is 0.11 %, but within 0.0283 mm: runs (it was refused).
+  EXPECT_EQ(run("G0 X10 Y0\nF60\nG3 X0 Y10.011 I-10\n").moves.size(), 2u);
+  // A CAM program's tiny arc rounded to 4 decimals: r 0.0298 vs 0.0299 mm.
+  EXPECT_EQ(run("G0 X0.0298 Y0\nF60\nG3 X0 Y0.0299 I-0.0298 J0\n").moves.size(), 2u);
+  // Both conditions: 0.03 mm and 0.3 %.
+  EXPECT_EQ(err("G0 X10 Y0\nF60\nG3 X0 Y10.03 I-10\n"),
+            "error: p.ngc:3:1: G3 end point is not on the arc: radius 10.0000 at the start, 10.0300 at the end "
+            "(mm); LinuxCNC allows 0.0283 mm or 0.1 % of the radius, and never more than 2.8284");
+  // 100 x the tolerance is the hard limit even where 0.1 % is more: R 3000.
+  EXPECT_EQ(run("G0 X3000 Y0\nF60\nG3 X0 Y3002.8 I-3000\n").moves.size(), 2u);
+  EXPECT_EQ(err("G0 X3000 Y0\nF60\nG3 X0 Y3002.9 I-3000\n"),
+            "error: p.ngc:3:1: G3 end point is not on the arc: radius 3000.0000 at the start, 3002.9000 at the end "
+            "(mm); LinuxCNC allows 0.0283 mm or 0.1 % of the radius, and never more than 2.8284");
   // inch: 0.0028284 inch.
-  EXPECT_EQ(run("G20 G0 X10 Y0\nF60\nG3 X0 Y10.002 I-10\n").moves.size(), 2u);
-  EXPECT_EQ(err("G20 G0 X10 Y0\nF60\nG2 X0 Y10.003 I-10\n"),
-            "error: p.ngc:3:1: G2 end point is not on the arc: radius 10.0000 at the start, 10.0030 at the end "
-            "(inch); LinuxCNC allows 0.0028 inch and 0.1 %");
+  EXPECT_EQ(run("G20 G0 X10 Y0\nF60\nG3 X0 Y10.003 I-10\n").moves.size(), 2u);  // 0.03 %
+  EXPECT_EQ(err("G20 G0 X1 Y0\nF60\nG2 X0 Y-1.003 I-1\n"),
+            "error: p.ngc:3:1: G2 end point is not on the arc: radius 1.0000 at the start, 1.0030 at the end "
+            "(inch); LinuxCNC allows 0.0028 inch or 0.1 % of the radius, and never more than 0.2828");
+}
+
+// The accepted arc is LinuxCNC's spiral: about the programmed centre the radius
+// changes linearly with the angle, so the path passes through both programmed
+// points and, halfway round, is at the mean radius.
+TEST(Arcs, MismatchedRadiiMakeASpiral) {
+  Program p = run("G0 X10 Y0\nF60\nG3 X0 Y10.02 I-10 J0\n");
+  auto path = buildPath(p, {});
+  EXPECT_TRUE(near3(path->start(), Vec3(10, 0, 0)));
+  EXPECT_TRUE(near3(path->end(), Vec3(0, 10.02, 0)));
+  const double q = 3.14159265358979323846 / 4;
+  Vec3 mid = path->point(0.5);  // the one piece: u = 0.5 is half the angle
+  EXPECT_NEAR(mid.norm(), 10.01, 1e-12);
+  EXPECT_NEAR(std::atan2(mid.y(), mid.x()), q, 1e-12);
+  // Length: the integral of sqrt(r^2 + k^2) over the quarter turn, k = 0.02 / (pi/2):
+  // (pi/2) * 10.01 (the mean radius) plus k^2 / (2 r) * (pi/2) = 1.3e-5 mm.
+  const double k = 0.02 / (2 * q);
+  EXPECT_NEAR(path->length(), 2 * q * 10.01 + k * k / (2 * 10.01) * 2 * q, 1e-8);
+  // A point at radius 10.01 + 0.1 at 45 degrees is 0.1 mm from the spiral.
+  Vec3 out(10.11 * std::cos(q), 10.11 * std::sin(q), 0.0);
+  EXPECT_NEAR(path->nearest(out).distance, 0.1, 1e-6);
+  // The segment JSON shows both radii.
+  EXPECT_EQ(p.moves[1].radiusEnd, Vec3(0, 10.02, 0).norm());
 }
 
 TEST(Arcs, Errors) {

@@ -49,6 +49,22 @@ std::vector<NamedCurve> curveZoo() {
   hel.sweep = 2 * kPi * 20;  // 20 turns
   hel.rise = 20 * 0.8;       // pitch 0.8 mm
   add("helix_20turns", makeArc(hel));
+  // LinuxCNC's spiral arcs: radius linear in the angle about the programmed centre.
+  ArcSpec sp;
+  sp.center = {2, 1, 0};
+  sp.radius = 10.0;
+  sp.endRadius = 10.02;  // 0.2 %: what LinuxCNC accepts within 0.0283 mm
+  sp.start = 0.3;
+  sp.sweep = 1.5 * kPi;
+  add("spiral_growing", makeArc(sp));
+  ArcSpec sp2;
+  sp2.center = {0, 0, 1};
+  sp2.radius = 6.0;
+  sp2.endRadius = 2.0;  // strongly shrinking, clockwise, three turns, with a rise
+  sp2.start = -1.0;
+  sp2.sweep = -6.0 * kPi;
+  sp2.rise = 4.0;
+  add("spiral_helix_3turns", makeArc(sp2));
   add("parabola_seed002", makeParabola(1.0 / 15.0, 15, -15, 0, 30));
   add("parabola_reversed", makeParabola(-0.4, 2, 1, 6, -3));
   add("involute_3turns", makeInvolute({1, 2, 0}, 5, 0, 6 * kPi, 0.4));

@@ -158,6 +158,33 @@ TEST(Polyline, HundredThousandPointsTrackExactly) {
   }
 }
 
+// LinuxCNC's spiral: radius linear in the angle about the centre. Its closed-form
+// length against adaptive quadrature of |C'| (to 1e-12 relative, from nearly a
+// circle to a strong spiral with a rise), its ends, and the radius halfway.
+TEST(Spiral, RadiusIsLinearInTheAngleAndTheLengthIsExact) {
+  for (double r1 : {10.0 + 1e-9, 10.0 + 1e-5, 10.02, 14.0, 2.0}) {
+    for (double rise : {0.0, 3.0}) {
+      ArcSpec s = arcSpec({1, 2, 0}, 10.0, 0.25, -2.5 * kPi);
+      s.endRadius = r1;
+      s.rise = rise;
+      auto c = makeArc(s);
+      EXPECT_EQ(c->kind(), "spiral");
+      EXPECT_NEAR((c->start() - Vec3(1 + 10 * std::cos(0.25), 2 + 10 * std::sin(0.25), 0)).norm(), 0.0, 1e-12);
+      double a1 = 0.25 - 2.5 * kPi;
+      EXPECT_NEAR((c->end() - Vec3(1 + r1 * std::cos(a1), 2 + r1 * std::sin(a1), rise)).norm(), 0.0, 1e-12);
+      Vec3 mid = c->point(0.5 * c->u1()) - Vec3(1, 2, 0.5 * rise);
+      EXPECT_NEAR(mid.norm(), 0.5 * (10.0 + r1), 1e-12);
+      double ref = test::referenceLength(*c, c->u1());
+      EXPECT_NEAR(c->length(), ref, 1e-12 * ref) << r1 << " " << rise;
+      EXPECT_NEAR(c->lengthAt(0.3 * c->u1()), test::referenceLength(*c, 0.3 * c->u1()), 1e-12 * ref);
+      EXPECT_NEAR(c->paramAt(c->lengthAt(1.7)), 1.7, 1e-10);
+    }
+  }
+  ArcSpec same = arcSpec({0, 0, 0}, 5.0, 0.0, 1.0);
+  same.endRadius = 5.0;
+  EXPECT_EQ(makeArc(same)->kind(), "arc");  // equal radii: a circle
+}
+
 TEST(ArcBounds, AreTheTightBoxOfTheArc) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> U(-1, 1);
