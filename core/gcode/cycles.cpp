@@ -33,8 +33,16 @@ void Interp::runCycle(int code, const Block& b, const Cursor& c, int col) {
   std::string gn = gName(code);
   if (modal_.feedMode == 930) c.fail(col, "canned cycles cannot run in inverse time mode (G93)");
   double feed = feedFor(b, c, col, gn.c_str(), 0.0);
-  if (b.polarRadius.set || b.polarAngle.set)
-    c.fail(b.polarRadius.set ? b.polarRadius.col : b.polarAngle.col, "polar coordinates are not supported in canned cycles");
+  // Polar hole positions (@ radius, ^ angle about the program origin), as
+  // LinuxCNC's own polar.ngc and hole-circle.ngc use them: in G90 every repeat
+  // drills the given point; in G91 each repeat adds @ and ^ to the polar
+  // coordinates of the previous hole, so `G91 G81 ^60 L6` drills a bolt circle.
+  bool polar = b.polarRadius.set || b.polarAngle.set;
+  if (polar) {
+    int pcol = b.polarRadius.set ? b.polarRadius.col : b.polarAngle.col;
+    if (modal_.plane != Plane::XY) c.fail(pcol, "polar coordinates (@, ^) need the XY plane (G17)");
+    if (b.has('x') || b.has('y')) c.fail(pcol, "polar coordinates (@, ^) cannot be combined with X or Y");
+  }
   CycleAxes ax = cycleAxes(modal_.plane);
   bool sticky = modal_.motion == code;  // the same cycle continues: R, depth, P, Q are remembered
 
@@ -125,9 +133,22 @@ void Interp::runCycle(int code, const Block& b, const Cursor& c, int col) {
   double clear = modal_.retractToR ? r : oldC;
   // G73/G83 back off 0.010 inch (0.254 mm) above the previous depth.
   double delta = modal_.inch ? 0.010 : 0.254;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   for (long long k = 0; k < repeats; ++k) {
-    aa += incA;
-    bb += incB;
+    if (polar) {  // the XY plane: aa = x, bb = y
+      double r0 = std::hypot(aa, bb), a0 = std::atan2(bb, aa);
+      double rr = b.polarRadius.set ? b.polarRadius.v : (modal_.incremental ? 0.0 : r0);
+      double an = b.polarAngle.set ? b.polarAngle.v * kDeg : (modal_.incremental ? 0.0 : a0);
+      if (modal_.incremental) {
+        rr += r0;
+        an += a0;
+      }
+      aa = rr * std::cos(an);
+      bb = rr * std::sin(an);
+    } else {
+      aa += incA;
+      bb += incB;
+    }
     rapid(aa, bb, curC);
     if (oldC != r) rapid(aa, bb, r);
     switch (code) {

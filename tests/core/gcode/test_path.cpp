@@ -80,7 +80,7 @@ TEST(BuildPath, NothingToFollow) {
     buildPath(p, o);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), "error: p.ngc: the program has no feed moves to follow");
+    EXPECT_EQ(e.formatted(), "error: p.ngc:1:1: the program has no feed moves to follow");
   }
 }
 
@@ -131,7 +131,7 @@ TEST_F(ImportTest, GcodeErrors) {
   EXPECT_EQ(error(R"({"type": "gcode", "text": "G1 X1 F1", "chain": "best"})"),
             "error: scenario.json:1:57: path.chain = \"best\" is not one of all, first or longest");
   EXPECT_EQ(error(R"({"type": "gcode", "text": "G0 X1"})"),
-            "error: scenario.json (path.text): the program has no feed moves to follow");
+            "error: scenario.json (path.text):1:1: the program has no feed moves to follow");
 }
 
 TEST_F(ImportTest, DxfAndCsv) {
