@@ -14,6 +14,7 @@
 #include "gcode/dxf_reader.h"
 #include "gcode/gcode.h"
 #include "gcode/path_build.h"
+#include "gcode/path_import.h"
 #include "gcode/segments_json.h"
 #include "gcode/spline_math.h"
 #include "gcode/summary.h"
@@ -40,15 +41,6 @@ const char* kUsage =
     "  --layer NAME         DXF: only this layer\n"
     "  --tolerance-mm V     DXF: join entity ends closer than this (default 0.001)\n"
     "  --spline             CSV: interpolating cubic B-spline instead of a polyline\n";
-
-std::string extension(const std::string& file) {
-  auto dot = file.find_last_of('.');
-  auto slash = file.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string e = file.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 double numberOption(const ParsedArgs& a, const std::string& name, double fallback, double min) {
   if (!a.has(name)) return fallback;
@@ -138,7 +130,8 @@ int cmdGcode(const Args& args) {
   else if (profile != "constant") throw InputError({}, "--profile must be constant, trapezoid or scurve, not '" + profile + "'");
   limits.accel = numberOption(a, "--accel-mm-s2", limits.accel, 0.0);
   limits.jerk = numberOption(a, "--jerk-mm-s3", limits.jerk, 0.0);
-  std::string ext = extension(file);
+  // The importer table decides; any other extension is read as G-code.
+  std::string_view ext = io::pathTypeForFile(file);
 
   gcode::Program prog;
   double gapTol = 1e-6;
@@ -148,7 +141,7 @@ int cmdGcode(const Args& args) {
     o.layer = a.value("--layer");
     gcode::DxfDrawing d = gcode::readDxf(file, o);
     if (d.pieces.empty())
-      throw InputError(SourceLoc{file, 0, 0}, o.layer.empty() ? "the drawing has no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE entities"
+      throw InputError(SourceLoc{file, 1, 1}, o.layer.empty() ? "the drawing has no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE entities"
                                                               : "no usable entities on layer '" + o.layer + "'");
     prog = gcode::chainPieces(d.program, d.pieces, tol);
     gapTol = std::max(tol, 1e-6);

@@ -110,7 +110,7 @@ Program readCsvText(const std::string& text, const std::string& file, const CsvO
     pts.push_back(p);
     lines.push_back(lineNo);
   }
-  if (pts.size() < 2) fail(0, 0, "a CSV path needs at least 2 points, found " + std::to_string(pts.size()));
+  if (pts.size() < 2) fail(1, 1, "a CSV path needs at least 2 points, found " + std::to_string(pts.size()));
   if (opt.closed && (pts.front() - pts.back()).norm() > 1e-9) {
     pts.push_back(pts.front());
     lines.push_back(lines.front());

@@ -397,7 +397,7 @@ DxfDrawing readDxf(const std::string& path, const DxfOptions& options) {
 
   Collector col;
   DL_Dxf dxf;
-  if (!dxf.in(path, &col)) throw InputError(SourceLoc{path, 0, 0}, "cannot read the DXF file");
+  if (!dxf.in(path, &col)) throw InputError(SourceLoc{path, 1, 1}, "cannot read the DXF file");
 
   DxfDrawing out;
   out.program.files.push_back(path);

@@ -255,7 +255,7 @@ int Interp::findSubroutine(const std::string& label, int& src) {
     if (sources_.size() >= 65535) return -1;
     auto source = std::make_unique<Source>(file.string(), readWholeFile(file.string()), opt_.blockDelete);
     if (source->findSub(label) < 0)
-      throw InputError(SourceLoc{file.string(), 0, 0}, "subroutine file has no " + oName(label) + " sub");
+      throw InputError(SourceLoc{file.string(), 1, 1}, "subroutine file has no " + oName(label) + " sub");
     sources_.push_back(std::move(source));
     out_.files.push_back(file.string());
     it = fileSubs_.emplace(label, static_cast<int>(sources_.size() - 1)).first;

@@ -151,7 +151,7 @@ std::unique_ptr<geo::Curve> importDxf(const JsonNode& path, const ParamValues& v
     if (!o.layer.empty())
       path.at("layer").fail("no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE on layer '" + o.layer + "'" +
                             (list.empty() ? std::string() : " (layers that have them: " + list + ")"));
-    throw InputError(SourceLoc{file, 0, 0}, "the drawing has no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE entities");
+    throw InputError(SourceLoc{file, 1, 1}, "the drawing has no LINE, ARC, CIRCLE, ELLIPSE, POLYLINE or SPLINE entities");
   }
   double tol = v.get("tolerance_mm");
   gcode::Program chained = gcode::chainPieces(d.program, d.pieces, tol);
@@ -180,6 +180,43 @@ std::unique_ptr<geo::Curve> importCsv(const JsonNode& path, const ParamValues& v
 }
 
 }  // namespace
+
+const std::vector<PathFormat>& pathFormats() {
+  static const std::vector<PathFormat> formats = {
+      {"gcode", "G-code", {"ngc", "nc", "gcode", "tap", "cnc"}},
+      {"dxf", "DXF drawing", {"dxf"}},
+      {"csv", "CSV points", {"csv", "txt"}},
+  };
+  return formats;
+}
+
+std::string_view pathTypeForFile(std::string_view file) {
+  std::size_t dot = file.find_last_of('.'), slash = file.find_last_of("/\\");
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return {};
+  std::string ext(file.substr(dot + 1));
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  for (const PathFormat& f : pathFormats())
+    for (std::string_view e : f.extensions)
+      if (e == ext) return f.type;
+  return {};
+}
+
+std::string pathFileFilter(std::string_view type) {
+  auto patterns = [](const PathFormat& f) {
+    std::string s;
+    for (std::string_view e : f.extensions) s += (s.empty() ? "*." : " *.") + std::string(e);
+    return s;
+  };
+  std::string all, each;
+  for (const PathFormat& f : pathFormats()) {
+    if (!type.empty() && f.type != type) continue;
+    all += (all.empty() ? "" : " ") + patterns(f);
+    each += std::string(f.label) + " (" + patterns(f) + ");;";
+  }
+  if (type.empty()) return "Path files (" + all + ");;" + each + "All files (*)";
+  return each + "All files (*)";
+}
 
 std::vector<const ModelDesc*> importPathDescs() { return {&gcodeDesc(), &dxfDesc(), &csvDesc()}; }
 

@@ -18,6 +18,7 @@ using detail::num;
 using detail::PathType;
 
 constexpr double kDeg = kPi / 180.0;
+constexpr double kMaxCoordinateMm = 1e9;
 
 class Reader {
  public:
@@ -71,9 +72,24 @@ class Reader {
     return node_.at(key).numbers();
   }
 
+  // Coordinates are limited to +-1e9 mm (1000 km): beyond that, squared distances
+  // and lengths overflow or lose every digit (a line to [1e308, 0] once reached the
+  // speed profile as "bad piece"), and no machine has such a table.
   static Vec3 toPoint(const JsonNode& v) {
     if (!v.isArray() || v.size() < 2 || v.size() > 3) v.fail(v.name() + " must be a point [x, y] or [x, y, z]");
-    return Vec3(v.at(std::size_t{0}).number(), v.at(1).number(), v.size() == 3 ? v.at(2).number() : 0.0);
+    Vec3 p;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k == 2 && v.size() == 2) {
+        p[2] = 0.0;
+        break;
+      }
+      JsonNode c = v.at(k);
+      double x = c.number();
+      if (std::fabs(x) > kMaxCoordinateMm)
+        c.fail(c.name() + " = " + num(x) + " mm is beyond the reach of a path: coordinates are limited to +-1e+09 mm");
+      p[static_cast<Eigen::Index>(k)] = x;
+    }
+    return p;
   }
 
  private:

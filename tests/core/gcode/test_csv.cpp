@@ -66,7 +66,7 @@ TEST(Csv, Errors) {
   EXPECT_EQ(csvError("x,x\n"), "error: p.csv:1:3: column 'x' appears twice");
   EXPECT_EQ(csvError("0\n"), "error: p.csv:1:1: a row needs 2 or 3 cells (x,y or x,y,z), this one has 1");
   EXPECT_EQ(csvError("0,0\n0,0\n"), "error: p.csv:2:1: this point repeats the previous one");
-  EXPECT_EQ(csvError("# nothing\n0,0\n"), "error: p.csv: a CSV path needs at least 2 points, found 1");
+  EXPECT_EQ(csvError("# nothing\n0,0\n"), "error: p.csv:1:1: a CSV path needs at least 2 points, found 1");
   EXPECT_EQ(csvError("0,0\n1,1e999\n"), "error: p.csv:2:3: bad number '1e999' in column y");
 }
 

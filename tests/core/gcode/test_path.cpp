@@ -2,6 +2,8 @@
 // the scenario path types "gcode", "dxf" and "csv" with their key errors.
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <string_view>
 
 #include "gcode/path_build.h"
 #include "gcode/path_import.h"
@@ -154,3 +156,31 @@ TEST_F(ImportTest, DxfAndCsv) {
 
 }  // namespace
 }  // namespace cl::gcode
+
+namespace cl::io {
+namespace {
+
+// The one importer table (issue 11): every extension belongs to exactly one
+// format, lookups ignore case and folders, and the dialog filter lists them all
+// (.cnc and .txt were accepted but missing from the dialogs).
+TEST(PathFormats, OneTableGivesTypesAndDialogFilters) {
+  std::set<std::string_view> seen;
+  for (const PathFormat& f : pathFormats())
+    for (std::string_view e : f.extensions) {
+      EXPECT_TRUE(seen.insert(e).second) << e;
+      EXPECT_EQ(pathTypeForFile("dir/part." + std::string(e)), f.type);
+    }
+  EXPECT_EQ(pathTypeForFile("A/B.CNC"), "gcode");
+  EXPECT_EQ(pathTypeForFile("points.TXT"), "csv");
+  EXPECT_EQ(pathTypeForFile("drawing.dxf"), "dxf");
+  EXPECT_EQ(pathTypeForFile("noext"), "");
+  EXPECT_EQ(pathTypeForFile("dir.ngc/file"), "");
+  EXPECT_EQ(pathTypeForFile("scenario.json"), "");
+  EXPECT_EQ(pathFileFilter(),
+            "Path files (*.ngc *.nc *.gcode *.tap *.cnc *.dxf *.csv *.txt);;G-code (*.ngc *.nc *.gcode *.tap *.cnc);;"
+            "DXF drawing (*.dxf);;CSV points (*.csv *.txt);;All files (*)");
+  EXPECT_EQ(pathFileFilter("csv"), "CSV points (*.csv *.txt);;All files (*)");
+}
+
+}  // namespace
+}  // namespace cl::io

@@ -201,6 +201,17 @@ TEST(BuildPathErrors, SplineInputs) {
             "error: s.json:3:13: path.points all coincide: the curve has zero length");
 }
 
+// A line ending at [1e308, 0] reached the speed profile as "feed: speed profile:
+// bad piece" (its length overflowed there); now the coordinate itself is refused.
+TEST(BuildPathErrors, CoordinatesBeyondReachAreLocated) {
+  EXPECT_EQ(errorOf("{\"path\": {\n  \"type\": \"line\", \"from\": [0, 0],\n  \"to\": [1e308, 0]}}"),
+            "error: s.json:3:10: path.to[0] = 1e+308 mm is beyond the reach of a path: coordinates are limited to "
+            "+-1e+09 mm");
+  EXPECT_EQ(errorOf("{\"path\": {\n  \"type\": \"polyline\",\n  \"points\": [[0, 0], [1, -2e9, 0]]}}"),
+            "error: s.json:3:26: path.points[1][1] = -2e+09 mm is beyond the reach of a path: coordinates are "
+            "limited to +-1e+09 mm");
+}
+
 TEST(BuildPathErrors, PolylineAndComposite) {
   EXPECT_EQ(errorOf("{\"path\": {\n  \"type\": \"polyline\",\n  \"points\": [[0, 0], [1, 0], [1, 0], [2, 2]]}}"),
             "error: s.json:3:30: path.points[2] repeats points[1]");
