@@ -115,4 +115,35 @@ void BM_CsvSpline(benchmark::State& state) {
 }
 BENCHMARK(BM_CsvSpline)->Arg(100'000)->Unit(benchmark::kMillisecond);
 
+// What `gcode --summary` does on a 200,000-move G1/G2/G3 program (issue 11: the
+// whole process in <= 0.2 s): read, summarize, build the simulation path.
+void BM_GcodeSummaryCommand200k(benchmark::State& state) {
+  const std::string& text = program(200'000);
+  for (auto _ : state) {
+    cl::gcode::Program p = cl::gcode::readGcode(text, "bench.ngc");
+    cl::gcode::Summary s = cl::gcode::summarize(p, 100.0);
+    auto path = cl::gcode::buildPath(p, {});
+    benchmark::DoNotOptimize(s.feedLength);
+    benchmark::DoNotOptimize(path.get());
+  }
+  state.SetItemsProcessed(state.iterations() * 200'000);
+}
+BENCHMARK(BM_GcodeSummaryCommand200k)->Unit(benchmark::kMillisecond);
+
+// Nested 'o if' blocks: the O-word index must stay linear in the depth (the time
+// per block flat from 10,000 to 100,000; it once grew with the depth).
+void BM_GcodeNestedIfs(benchmark::State& state) {
+  std::string text;
+  long n = state.range(0);
+  for (long i = 0; i < n; ++i) text += "o" + std::to_string(i) + " if [1]\n";
+  text += "G1 X1 F60\n";
+  for (long i = n - 1; i >= 0; --i) text += "o" + std::to_string(i) + " endif\n";
+  for (auto _ : state) {
+    cl::gcode::Program p = cl::gcode::readGcode(text, "nested.ngc");
+    benchmark::DoNotOptimize(p.moves.data());
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_GcodeNestedIfs)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
