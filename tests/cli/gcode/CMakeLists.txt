@@ -30,6 +30,16 @@ contourlab_cli_golden(NAME gcode.inch_start
   ARGS gcode programs/no_units.ngc --segments --inch
   STDOUT expected/no_units_inch.json STDERR expected/empty.txt)
 
+# LinuxCNC's own sample programs (tests/data/gcode/linuxcnc, GPL-2+): polar
+# coordinates in G81 repeats. Every end point of these files equals rs274's
+# canonical output in machine coordinates (tests/core/gcode/test_linuxcnc.cpp
+# checks that against the .canon files beside the programs).
+foreach(p polar hole-circle)
+  contourlab_cli_golden(NAME gcode.linuxcnc_${p}
+    ARGS gcode ../../data/gcode/linuxcnc/${p}.ngc --segments
+    STDOUT expected/linuxcnc_${p}.json STDERR expected/empty.txt)
+endforeach()
+
 # DXF and CSV through the same command.
 contourlab_cli_golden(NAME gcode.dxf_square
   ARGS gcode ../../data/dxf/square.dxf --segments --layer CUT
