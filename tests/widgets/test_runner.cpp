@@ -54,14 +54,18 @@ TEST(Runner, TwoHundredRapidEditsEndWithTheLast) {
   io::LoadedScenario ls = test::defaultScenario();
   Scenario s = ls.scenario;
   double last = 0;
+  // The worker is held while the edits arrive, as it would be busy with a long
+  // run: only the newest request may run afterwards, whatever the thread timing.
+  runner.hold();
   for (int i = 0; i < 200; ++i) {
     last = 2.0 + 0.025 * i;
     s.axes[0].controller.values.set("kp", last);
     runner.submit(s, ls.path);
   }
+  EXPECT_TRUE(runner.busy());
+  runner.release();
   ASSERT_TRUE(test::waitUntil([&] { return !runner.busy(); }, 60000));
-  ASSERT_FALSE(c.results.empty());
-  EXPECT_LT(c.results.size(), 200u);  // stale edits were dropped, not run
+  ASSERT_EQ(c.results.size(), 1u);  // the 199 stale edits were dropped, not run
   EXPECT_EQ(c.results.back()->id, runner.lastSubmitted());
   EXPECT_DOUBLE_EQ(kp(*c.results.back()), last);
   EXPECT_DOUBLE_EQ(kp(*runner.latest()), last);

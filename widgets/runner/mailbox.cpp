@@ -22,7 +22,7 @@ void Mailbox::cancelAll() {
 
 std::optional<RunRequest> Mailbox::take() {
   std::lock_guard<std::mutex> lock(m_);
-  if (!pending_) return std::nullopt;
+  if (!pending_ || held_) return std::nullopt;
   std::optional<RunRequest> out = std::move(pending_);
   pending_.reset();
   runningId_ = out->id;
@@ -35,6 +35,11 @@ std::optional<RunRequest> Mailbox::take() {
 void Mailbox::finishRunning() {
   std::lock_guard<std::mutex> lock(m_);
   runningId_ = 0;
+}
+
+void Mailbox::setHeld(bool held) {
+  std::lock_guard<std::mutex> lock(m_);
+  held_ = held;
 }
 
 bool Mailbox::hasPending() {

@@ -34,12 +34,16 @@ class Mailbox {
 
   const std::atomic<bool>* cancelFlag() const { return &cancel_; }
   bool hasPending();
+  // While held the worker takes nothing (posts still replace the pending request),
+  // so what a burst of posts leaves to run does not depend on thread timing.
+  void setHeld(bool held);
 
  private:
   std::mutex m_;
   std::optional<RunRequest> pending_;
   std::uint64_t runningId_ = 0;
   Clock::time_point runningSince_;
+  bool held_ = false;
   std::atomic<bool> cancel_{false};
   std::atomic<double> progress_{0.0};
 };

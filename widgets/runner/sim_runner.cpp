@@ -49,6 +49,13 @@ void SimRunner::cancel() {
   emit runFailed(f);
 }
 
+void SimRunner::hold() { box_->setHeld(true); }
+
+void SimRunner::release() {
+  box_->setHeld(false);
+  QMetaObject::invokeMethod(worker_, &SimWorker::drain, Qt::QueuedConnection);
+}
+
 void SimRunner::setEnded(quint64 id) {
   if (id <= endedId_) return;
   const bool wasBusy = busy();

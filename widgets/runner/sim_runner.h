@@ -26,6 +26,11 @@ class SimRunner : public QObject {
   quint64 submit(const Scenario& s, std::shared_ptr<const geo::Curve> pathHint = {});
   // Stops the running job and drops the pending one (the Cancel button).
   void cancel();
+  // hold(): the worker starts nothing new until release(); submits meanwhile
+  // only replace the pending request, so release() runs the newest one alone.
+  // Tests use it to make "stale edits are dropped" independent of timing.
+  void hold();
+  void release();
 
   bool busy() const { return endedId_ < lastSubmitted_; }
   quint64 lastSubmitted() const { return lastSubmitted_; }
