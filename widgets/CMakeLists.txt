@@ -12,6 +12,9 @@ add_library(contourlab_widgets STATIC
   runner/run_types.h runner/mailbox.h runner/mailbox.cpp
   runner/sim_worker.h runner/sim_worker.cpp runner/sim_runner.h runner/sim_runner.cpp
   runner/validate.h runner/validate.cpp
+  util/atomic_save.h util/atomic_save.cpp util/autosave.h util/autosave.cpp
+  util/undo_keys.h util/undo_keys.cpp util/number_format.h util/number_format.cpp
+  util/field_error.h util/field_error.cpp util/help_text.h util/help_text.cpp
   document/targets.h document/targets.cpp
   document/scenario_document.h document/scenario_document.cpp
   document/edit_command.h document/edit_command.cpp
