@@ -2,6 +2,9 @@
 // model type changes, starter paths for every drawable type, file rebasing.
 #include <gtest/gtest.h>
 
+#include <QAction>
+
+#include "control/contour_controller.h"
 #include "document/rebase.h"
 #include "document/scenario_document.h"
 #include "geometry/path_json.h"
@@ -104,4 +107,63 @@ TEST(Document, RebaseKeepsRelativeFilesPointingAtTheSameFile) {
   EXPECT_EQ(p["segments"][1]["file"], "/abs/b.dxf");
   rebaseFiles(p, "/work", "/work/y/z");
   EXPECT_EQ(p["segments"][0]["file"], "/work/x/parts/a.ngc");  // outside the new folder: absolute
+}
+
+// Issue 17.4: undo texts name the quantity as the panels do, with both values.
+TEST(Document, UndoTextsAreHuman) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  doc.setNumber(kXController, "kp", 7.0);
+  EXPECT_EQ(doc.undoStack()->undoText(), "X-axis proportional gain 5 → 7");
+  // A drag of the same key is one step whose text spans the whole drag.
+  doc.setNumber(kXController, "kp", 8.5);
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+  EXPECT_EQ(doc.undoStack()->undoText(), "X-axis proportional gain 5 → 8.5");
+  doc.setModelType(Target{Block::ContourController, 0}, "ccc");
+  // Models by their names, not their ids ("ccc").
+  EXPECT_EQ(doc.undoStack()->undoText(),
+            QString::fromStdString("Contour controller " + findModel(contourControllerDescs(), "none")->label + " → " +
+                                   findModel(contourControllerDescs(), "ccc")->label));
+  doc.setNumber(Target{Block::Feed, 0}, "rate_mm_s", 40);
+  EXPECT_TRUE(doc.undoStack()->undoText().startsWith("Feed ")) << doc.undoStack()->undoText().toStdString();
+  EXPECT_TRUE(doc.undoStack()->undoText().endsWith(" → 40"));
+  for (int i = 0; i < doc.undoStack()->count(); ++i) {
+    EXPECT_FALSE(doc.undoStack()->text(i).contains("axes.")) << doc.undoStack()->text(i).toStdString();
+    EXPECT_FALSE(doc.undoStack()->text(i).startsWith("Set ")) << doc.undoStack()->text(i).toStdString();
+  }
+  QAction* undo = doc.undoStack()->createUndoAction(&doc, "&Undo");
+  EXPECT_EQ(undo->text(), "&Undo " + doc.undoStack()->undoText());
+}
+
+// Issue 17.3: a load after the first is one undo step that brings back the
+// scenario it replaced (a drawn path here), its file name and its edits.
+TEST(Document, ALoadIsOneUndoableStep) {
+  ScenarioDocument doc;
+  doc.load(test::defaultScenario(), "default.json");
+  EXPECT_EQ(doc.undoStack()->count(), 0);  // nothing to go back to before the first
+  const Json drawn = {{"type", "polyline"}, {"points", {{0, 0}, {10, 0}, {10, 7}}}};
+  doc.setPath(drawn, "Draw");
+  doc.setNumber(kXController, "kp", 9.0);
+  ASSERT_TRUE(doc.isModified());
+  io::LoadedScenario other = test::defaultScenario();
+  other.scenario.name = "other";
+  other.scenario.path = Json{{"type", "circle"}, {"center", {0, 0}}, {"radius", 3}};
+  other.path = nullptr;
+  int resets = 0;
+  QObject::connect(&doc, &ScenarioDocument::documentReset, [&]() { ++resets; });
+  doc.load(std::move(other), "other.json");
+  EXPECT_EQ(doc.scenario().name, "other");
+  EXPECT_EQ(doc.fileName(), "other.json");
+  EXPECT_FALSE(doc.isModified());
+  EXPECT_EQ(doc.undoStack()->count(), 3);
+  EXPECT_EQ(doc.undoStack()->undoText(), "Open other");
+  doc.undoStack()->undo();  // the load, in one step
+  EXPECT_EQ(doc.fileName(), "default.json");
+  EXPECT_EQ(doc.scenario().path, drawn);
+  EXPECT_EQ(kpX(doc), 9.0);
+  EXPECT_TRUE(doc.isModified());
+  EXPECT_EQ(resets, 2);
+  doc.undoStack()->redo();
+  EXPECT_EQ(doc.scenario().name, "other");
+  EXPECT_FALSE(doc.isModified());
 }

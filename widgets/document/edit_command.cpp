@@ -18,6 +18,10 @@ bool EditScenarioCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = static_cast<const EditScenarioCommand*>(other);
   if (mergeKey_.isEmpty() || o->mergeKey_ != mergeKey_ || last_.elapsed() > kMergeWindowMs) return false;
   after_ = o->after_;
+  // "X-axis proportional gain 5 → 7" then "... 7 → 9" read "5 → 9" as one step.
+  const QString arrow = " → ";
+  const qsizetype mine = text().lastIndexOf(arrow), theirs = o->text().lastIndexOf(arrow);
+  if (mine >= 0 && theirs >= 0) setText(text().left(mine) + o->text().mid(theirs));
   last_.restart();
   return true;
 }

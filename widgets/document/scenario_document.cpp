@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QFileInfo>
+
 #include "document/edit_command.h"
 #include "estimate/contour_estimator.h"
 #include "geometry/path_json.h"
@@ -14,7 +16,57 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
+// A value as an undo text shows it: short, one line.
+QString shortText(const QString& t) {
+  QString s = t.simplified();
+  if (s.isEmpty()) return "(none)";
+  return s.size() > 28 ? s.left(26) + "…" : s;
+}
+
+QString modelName(const ModelDesc* d, const std::string& type) {
+  if (d && !d->label.empty()) return qs(d->label);
+  return type.empty() || type == "none" ? QString("none") : qs(type);
+}
+
+// The label of a key in a block ("proportional gain"), lower case as it follows
+// the block's name; the key itself when the block does not declare it.
+QString keyLabel(const Scenario& s, const Target& t, const std::string& key) {
+  const ModelDesc* d = descAt(s, t);
+  const ParamDesc* p = d ? d->find(key) : nullptr;
+  if (!p || p->label.empty()) return qs(key);
+  QString l = qs(p->label);
+  // "Proportional gain" -> "proportional gain", but "K_T" and "PID" stay.
+  if (l.size() > 1 && l[0].isUpper() && l[1].isLower()) l[0] = l[0].toLower();
+  return l;
+}
+
+// The value of a key as the document holds it now, as text.
+QString currentText(const Scenario& s, const Target& t, const std::string& key) {
+  if (t.block == Block::Path) {
+    if (!s.path.is_object() || !s.path.contains(key)) return "(none)";
+    const Json& v = s.path[key];
+    if (v.is_number()) return numberText(v.get<double>());
+    if (v.is_boolean()) return v.get<bool>() ? "on" : "off";
+    return shortText(qs(pathValueToText(v)));
+  }
+  const ParamValues* pv = valuesAt(s, t);
+  if (!pv) return "(none)";
+  for (const auto& [k, v] : pv->texts())
+    if (k == key) return shortText(qs(v));
+  if (!pv->has(key)) return "off";
+  const ModelDesc* d = descAt(s, t);
+  const ParamDesc* p = d ? d->find(key) : nullptr;
+  if (p && p->kind == ParamKind::Bool) return pv->get(key) != 0 ? "on" : "off";
+  return numberText(pv->get(key));
+}
+
 }  // namespace
+
+QString numberText(double v) { return QString::number(v, 'g', 6); }
+
+QString changeText(const QString& what, const QString& from, const QString& to) {
+  return what + " " + from + " → " + to;
+}
 
 ScenarioDocument::ScenarioDocument(QObject* parent) : QObject(parent) {}
 
@@ -22,13 +74,45 @@ std::shared_ptr<const geo::Curve> ScenarioDocument::pathHint() const {
   return hint_ && hintJson_ == s_.path ? hint_ : nullptr;
 }
 
+namespace {
+
+// One load as an undo step: the document before and after, file name included.
+class LoadCommand : public QUndoCommand {
+ public:
+  LoadCommand(ScenarioDocument* doc, ScenarioDocument::State before, ScenarioDocument::State after,
+              const QString& text)
+      : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { doc_->restore(before_); }
+  void redo() override { doc_->restore(after_); }
+
+ private:
+  ScenarioDocument* doc_;
+  ScenarioDocument::State before_, after_;
+};
+
+}  // namespace
+
 void ScenarioDocument::load(io::LoadedScenario ls, const QString& file) {
-  undo_.clear();
-  s_ = std::move(ls.scenario);
-  hint_ = std::move(ls.path);
-  hintJson_ = s_.path;
-  file_ = file;
+  State after{std::move(ls.scenario), file, Json(), std::move(ls.path)};
+  after.hintJson = after.scenario.path;
+  if (!loaded_) {
+    // Nothing to go back to: the history starts here.
+    loaded_ = true;
+    undo_.clear();
+    restore(after);
+    undo_.setClean();
+    return;
+  }
+  const QString name = after.scenario.name.empty() ? QFileInfo(file).fileName() : qs(after.scenario.name);
+  undo_.push(new LoadCommand(this, state(), std::move(after), "Open " + (name.isEmpty() ? QString("scenario") : name)));
   undo_.setClean();
+}
+
+void ScenarioDocument::restore(const State& st) {
+  s_ = st.scenario;
+  file_ = st.file;
+  hintJson_ = st.hintJson;
+  hint_ = st.hint;
   emit fileNameChanged(file_);
   emit documentReset();
   emit changed();
@@ -62,7 +146,11 @@ void ScenarioDocument::edit(const QString& text, const std::function<void(Scenar
 
 void ScenarioDocument::setNumber(const Target& t, const std::string& key, double v) {
   const QString name = qs(targetName(s_, t) + "." + key);
-  edit("Set " + name, [&](Scenario& s) {
+  const ModelDesc* d0 = descAt(s_, t);
+  const ParamDesc* p0 = d0 ? d0->find(key) : nullptr;
+  const QString what = qs(targetLabel(s_, t)) + " " + keyLabel(s_, t, key);
+  const QString to = p0 && p0->kind == ParamKind::Bool ? QString(v != 0 ? "on" : "off") : numberText(v);
+  edit(changeText(what, currentText(s_, t, key), to), [&](Scenario& s) {
     if (t.block == Block::Path) {
       const ModelDesc* d = descAt(s, t);
       const ParamDesc* p = d ? d->find(key) : nullptr;
@@ -77,7 +165,8 @@ void ScenarioDocument::setNumber(const Target& t, const std::string& key, double
 
 void ScenarioDocument::setText(const Target& t, const std::string& key, const std::string& v) {
   const QString name = qs(targetName(s_, t) + "." + key);
-  edit("Set " + name, [&](Scenario& s) {
+  const QString what = qs(targetLabel(s_, t)) + " " + keyLabel(s_, t, key);
+  edit(changeText(what, currentText(s_, t, key), shortText(qs(v))), [&](Scenario& s) {
     if (t.block == Block::Path) {
       if (v.empty()) s.path.erase(key);
       else s.path[key] = pathValueFromText(v);
@@ -88,16 +177,17 @@ void ScenarioDocument::setText(const Target& t, const std::string& key, const st
 }
 
 void ScenarioDocument::clearKey(const Target& t, const std::string& key) {
-  const QString name = qs(targetName(s_, t) + "." + key);
-  edit("Switch off " + name, [&](Scenario& s) {
+  edit("Switch off " + qs(targetLabel(s_, t)) + " " + keyLabel(s_, t, key), [&](Scenario& s) {
     if (t.block == Block::Path) s.path.erase(key);
     else if (ParamValues* pv = valuesAt(s, t)) pv->erase(key);
   });
 }
 
 void ScenarioDocument::setModelType(const Target& t, const std::string& type) {
-  const QString name = qs(targetName(s_, t));
-  edit("Choose " + qs(type) + " for " + name, [&](Scenario& s) {
+  const ModelDesc* now = descAt(s_, t);
+  const ModelDesc* next = findModel(tableAt(t), type);
+  const QString what = qs(targetLabel(s_, t)) + (t.block == Block::Path ? " type" : "");
+  edit(changeText(what, modelName(now, typeAt(s_, t)), modelName(next, type)), [&](Scenario& s) {
     if (t.block == Block::Path) {
       s.path = starterPath(type, s.path);
       return;
@@ -117,7 +207,7 @@ void ScenarioDocument::setModelType(const Target& t, const std::string& type) {
 }
 
 void ScenarioDocument::setCompareEstimators(const std::vector<std::string>& names) {
-  edit("Compare estimators", [&](Scenario& s) { s.compareEstimators = names; });
+  edit("Estimators compared on every run", [&](Scenario& s) { s.compareEstimators = names; });
 }
 
 void ScenarioDocument::setPath(const Json& path, const QString& what) {

@@ -30,7 +30,9 @@ class ScenarioDocument : public QObject {
   QString fileName() const { return file_; }
   bool isModified() const { return !undo_.isClean(); }
 
-  // A new document (file read, preset, drop): clears the undo history.
+  // A new document (file read, preset, drop). The first load of a document starts
+  // its history; a later one is one undo step (undo brings back the scenario,
+  // file name and edits it replaced) and the new file is the clean state.
   void load(io::LoadedScenario ls, const QString& file);
   void markSaved(const QString& file);
 
@@ -51,6 +53,16 @@ class ScenarioDocument : public QObject {
   void replace(const Scenario& s);
   void replacePath(const Json& path);
 
+  // Everything a load replaces, for the load's undo step.
+  struct State {
+    Scenario scenario;
+    QString file;
+    Json hintJson;
+    std::shared_ptr<const geo::Curve> hint;
+  };
+  State state() const { return {s_, file_, hintJson_, hint_}; }
+  void restore(const State& st);
+
  signals:
   void changed();
   void documentReset();
@@ -62,7 +74,13 @@ class ScenarioDocument : public QObject {
   Json hintJson_;
   std::shared_ptr<const geo::Curve> hint_;
   QUndoStack undo_;
+  bool loaded_ = false;
 };
+
+// "X-axis proportional gain 5 → 7": an undo text people read (QUndoStack puts
+// "Undo " in front). Numbers in the C locale, at most 6 significant digits.
+QString numberText(double v);
+QString changeText(const QString& what, const QString& from, const QString& to);
 
 // A path object of `type` to start from when the user switches types: the
 // type's defaults plus geometry that fits where the current path lies.

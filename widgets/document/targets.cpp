@@ -1,5 +1,7 @@
 #include "document/targets.h"
 
+#include <cctype>
+
 #include "control/axis_controller.h"
 #include "control/contour_controller.h"
 #include "estimate/contour_estimator.h"
@@ -75,6 +77,48 @@ std::string targetName(const Scenario& s, const Target& t) {
     case Block::Path: return "path";
   }
   return "";
+}
+
+std::string targetLabel(const Scenario& s, const Target& t) {
+  std::string axis = "?";
+  if (hasAxis(s, t)) {
+    axis = s.axes[t.axis].name;
+    for (char& c : axis) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  switch (t.block) {
+    case Block::Simulation: return "Run";
+    case Block::Feed: return "Feed";
+    case Block::Disturbance: return "Disturbance";
+    case Block::Plant: return axis + "-axis drive";
+    case Block::AxisController: return axis + "-axis";
+    case Block::Imperfections: return axis + "-axis";
+    case Block::Estimator: return "Estimator";
+    case Block::ContourController: return "Contour controller";
+    case Block::Path: return "Path";
+  }
+  return "";
+}
+
+std::string typeAt(const Scenario& s, const Target& t) {
+  switch (t.block) {
+    case Block::Path: return s.path.is_object() ? s.path.value("type", std::string()) : std::string();
+    case Block::Estimator: return s.estimator;
+    case Block::Plant: return hasAxis(s, t) ? s.axes[t.axis].plant.type : std::string();
+    case Block::AxisController: return hasAxis(s, t) ? s.axes[t.axis].controller.type : std::string();
+    case Block::ContourController: return s.contourController.type;
+    default: return std::string();
+  }
+}
+
+std::vector<const ModelDesc*> tableAt(const Target& t) {
+  switch (t.block) {
+    case Block::Path: return pathTypeDescs();
+    case Block::Estimator: return estimatorDescs();
+    case Block::Plant: return plantDescs();
+    case Block::AxisController: return axisControllerDescs();
+    case Block::ContourController: return contourControllerDescs();
+    default: return {};
+  }
 }
 
 }  // namespace cl::gui

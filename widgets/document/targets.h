@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sim/scenario.h"
 
@@ -25,5 +26,11 @@ ModelConfig* modelAt(Scenario& s, const Target& t);
 const ModelDesc* descAt(const Scenario& s, const Target& t);
 // The block as the scenario file names it: "axes.x.controller", "feed", "path".
 std::string targetName(const Scenario& s, const Target& t);
+// The block as people name it (undo texts): "X-axis", "X-axis drive", "Feed".
+std::string targetLabel(const Scenario& s, const Target& t);
+// The model type of a block with a type ("pid", "circle", "none"); else empty.
+std::string typeAt(const Scenario& s, const Target& t);
+// The models a block chooses from; empty for blocks without a type.
+std::vector<const ModelDesc*> tableAt(const Target& t);
 
 }  // namespace cl::gui
