@@ -27,7 +27,7 @@ add_library(contourlab_widgets STATIC
   panels/model_picker.h panels/model_picker.cpp panels/binding.h panels/binding.cpp
   panels/path_panel.h panels/path_panel.cpp panels/machine_panel.h panels/machine_panel.cpp
   panels/control_panel.h panels/control_panel.cpp panels/results_panel.h panels/results_panel.cpp
-  panels/cutting_panel.h panels/cutting_panel.cpp
+  panels/cutting_panel.h panels/cutting_panel.cpp panels/points_editor.h panels/points_editor.cpp
   plots/plot_widget.h plots/plot_widget.cpp plots/thinning.h plots/thinning.cpp
   plots/palette.h plots/palette.cpp plots/ballbar.h plots/ballbar.cpp
   plots/xy_plot.h plots/xy_plot.cpp plots/polar_plot.h plots/polar_plot.cpp

@@ -20,6 +20,8 @@
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
 #include "plots/palette.h"
+#include "util/help_text.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -29,6 +31,7 @@ constexpr const char* kNeuro = "neuro";
 }  // namespace
 
 ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
 
   tabs_ = new QTabWidget(this);
@@ -48,7 +51,9 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   al->addWidget(tabs_);
   lay->addWidget(axisBox);
 
-  auto* estBox = new QGroupBox("Contour-error estimator (in the loop)", this);
+  // "Estimator", as the messages that ask for one name it ("pick one under
+  // Control > Estimator").
+  auto* estBox = new QGroupBox("Estimator (contour-error model in the loop)", this);
   auto* el = new QVBoxLayout(estBox);
   estimator_ = new ModelPicker(estimatorDescs(), "None", estBox);
   el->addWidget(estimator_);
@@ -65,7 +70,9 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   if (findModel(contourControllerDescs(), kNeuro)) {
     nnBox_ = new QGroupBox("Neural network training", this);
     auto* nl = new QFormLayout(nnBox_);
-    nnHint_ = new QLabel("Choose the neuro-contouring contour controller above to train its network.", nnBox_);
+    nnHint_ = new QLabel(QString("Choose %1 as the contour controller above to train its network.")
+                             .arg(QString::fromStdString(findModel(contourControllerDescs(), kNeuro)->label)),
+                         nnBox_);
     nnHint_->setWordWrap(true);
     nl->addRow(nnHint_);
     passes_ = new QSpinBox(nnBox_);
@@ -80,7 +87,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     connect(train_, &QPushButton::clicked, this, [this]() { emit trainRequested(passes_->value()); });
   }
 
-  auto* cmpBox = new QGroupBox("Compare estimators (on every run)", this);
+  auto* cmpBox = new QGroupBox("Estimators compared on every run", this);
   auto* ml = new QVBoxLayout(cmpBox);
   compare_ = new QListWidget(cmpBox);
   for (const ModelDesc* d : estimatorDescs()) {
@@ -88,7 +95,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     item->setData(Qt::UserRole, QString::fromStdString(d->type));
     item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
     item->setCheckState(Qt::Unchecked);
-    item->setToolTip(QString::fromStdString(d->doc));
+    item->setToolTip("<p>" + helpHtml(d->doc) + "</p>");
     item->setIcon(modelSwatch(d->type));
   }
   // Tall enough for every entry, no taller (the dock scrolls as a whole).

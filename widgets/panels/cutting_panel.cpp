@@ -16,6 +16,8 @@
 #include "plots/palette.h"
 #include "plots/series_plot.h"
 #include "sim/scenario.h"
+#include "util/help_text.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -50,17 +52,19 @@ Json numberJson(const ParamDesc& p, double v) {
 }  // namespace
 
 CuttingPanel::CuttingPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  useNumericLocale(this);
   // Seed 003 Table 5, test 1 (D 16 mm, RD 2 mm, AD 20 mm, 600 rpm): the
   // coefficients identified there, 4047 N/mm^2 and 0.5076.
   draft_ = Json{{"kt_n_per_mm2", 4047.0}, {"kr", 0.5076}};
   auto* lay = new QVBoxLayout(this);
   apply_ = new QCheckBox("Apply the cutting force in the simulation", this);
-  apply_->setToolTip("On: the scenario's disturbance.cutting is this cut, and its force (at the current feed) "
-                     "loads the X/Y drives in every run (docs/cutting.md)");
+  apply_->setToolTip("<p>On: the scenario's <code>disturbance.cutting</code> is this cut, and its force (at the "
+                     "current feed) loads the X/Y drives in every run (see <code>docs/cutting.md</code>).</p>");
   lay->addWidget(apply_);
   auto* box = new QGroupBox("End mill and cut (seed 003)", this);
   auto* bl = new QVBoxLayout(box);
-  auto* docLabel = new QLabel(QString::fromStdString(cuttingDisturbanceDesc().doc), box);
+  auto* docLabel = new QLabel(helpHtml(cuttingDisturbanceDesc().doc), box);
+  docLabel->setTextFormat(Qt::RichText);
   docLabel->setWordWrap(true);
   bl->addWidget(docLabel);
   form_ = new ParamForm(cuttingDisturbanceDesc(), box);
@@ -139,12 +143,12 @@ void CuttingPanel::updateForces() {
     lines.push_back({"F_y (normal)", modelColor("y"), fy});
     lines.push_back({"|F|", modelColor("real"), fr, Qt::DashLine, 1.3});
     plot_->setSeries(std::move(t), std::move(lines), "force [N]");
-    summary_->setText(QString("At the scenario's feed %1 mm/min (%2 mm/tooth): K_T %3 N/mm², K_R %4; "
+    // Feed in mm/s, as everywhere else in the window (the paper's mm/min is the
+    // model's input only).
+    summary_->setText(QString("At the scenario's feed %1 mm/s (%2 mm/tooth): K_T %3 N/mm², K_R %4; "
                               "mean force F_x %5 N, F_y %6 N.")
-                          .arg(c.feedMmMin, 0, 'g', 4)
-                          .arg(c.feedPerToothMm(), 0, 'g', 3)
-                          .arg(k.ktNmm2, 0, 'g', 5)
-                          .arg(k.kr, 0, 'g', 4)
+                          .arg(formatNumber(feedMmS, 4), formatNumber(c.feedPerToothMm(), 3),
+                               formatNumber(k.ktNmm2, 5), formatNumber(k.kr, 4))
                           .arg(avg.fx, 0, 'f', 2)
                           .arg(avg.fy, 0, 'f', 2));
   } catch (const std::exception& e) {

@@ -10,12 +10,14 @@
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
+#include "util/number_format.h"
 #include "plant/axis_plant.h"
 #include "plant/imperfections.h"
 
 namespace cl::gui {
 
 MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
   zAxis_ = new QCheckBox("Z axis (3-axis machine)", this);
   zAxis_->setToolTip("A third axis for 3-D paths; it starts as a copy of the Y axis");

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "panels/param_form.h"
+#include "util/help_text.h"
 
 namespace cl::gui {
 
@@ -21,7 +22,8 @@ ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& non
   lay_->addWidget(combo_);
   doc_ = new QLabel(this);
   doc_->setWordWrap(true);
-  doc_->setTextFormat(Qt::PlainText);
+  // The tables' docs are inline Markdown (`code`, file names): shown rendered.
+  doc_->setTextFormat(Qt::RichText);
   QFont f = doc_->font();
   f.setPointSizeF(f.pointSizeF() * 0.9);
   doc_->setFont(f);
@@ -60,7 +62,7 @@ void ModelPicker::rebuildForm() {
     form_ = nullptr;
   }
   const ModelDesc* d = desc();
-  doc_->setText(d ? QString::fromStdString(d->doc) : QString());
+  doc_->setText(d ? helpHtml(d->doc) : QString());
   doc_->setVisible(d && !d->doc.empty());
   if (!d) return;
   form_ = new ParamForm(*d, this);

@@ -8,10 +8,15 @@
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include <cmath>
 
+#include "panels/points_editor.h"
 #include "panels/slider_spin.h"
+#include "util/field_error.h"
+#include "util/help_text.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -33,7 +38,7 @@ QString ParamForm::labelFor(const ParamDesc& p) {
 }
 
 QString ParamForm::tooltipFor(const ParamDesc& p) {
-  QString t = "<p>" + qs(p.doc).toHtmlEscaped() + "</p><p><i>" + qs(p.key);
+  QString t = "<p>" + helpHtml(p.doc) + "</p><p><i>" + qs(p.key);
   const std::string range = p.rangeText();
   if (!range.empty()) t += ": " + qs(range).toHtmlEscaped();
   if (p.kind == ParamKind::Choice) {
@@ -46,7 +51,50 @@ QString ParamForm::tooltipFor(const ParamDesc& p) {
   return t + "</i></p>";
 }
 
+QString ParamForm::arrayProblem(const ParamDesc& p, const QString& text) {
+  if (!p.array || text.trimmed().isEmpty()) return QString();
+  const Json j = Json::parse(text.toStdString(), nullptr, false);
+  const bool point = p.doc.find("[x, y] or [x, y, z]") != std::string::npos && p.key != "points";
+  auto numbers = [](const Json& a) {
+    if (!a.is_array()) return false;
+    for (const Json& x : a)
+      if (!x.is_number()) return false;
+    return true;
+  };
+  if (point) {
+    if (j.is_discarded() || !numbers(j) || j.size() < 2 || j.size() > 3)
+      return "Not a point: write [x, y] or [x, y, z] in mm, e.g. [10, 0]. The path keeps its last valid value.";
+    return QString();
+  }
+  if (j.is_discarded() || !j.is_array())
+    return "Not a list: write it in brackets, e.g. [1, 2, 3]. The path keeps its last valid value.";
+  if (p.key == "segments") return QString();
+  if (p.key == "points") {
+    for (const Json& x : j)
+      if (!numbers(x) || x.size() < 2 || x.size() > 3)
+        return "Every point needs [x, y] or [x, y, z] in mm. The path keeps its last valid value.";
+    return QString();
+  }
+  if (!numbers(j)) return "Every entry must be a number. The path keeps its last valid value.";
+  return QString();
+}
+
+QString ParamForm::errorOf(const std::string& key) const {
+  if (auto* ss = qobject_cast<SliderSpin*>(editor(key))) return ss->error();
+  return fieldError(editor(key));
+}
+
+void ParamForm::showError(const std::string& key, const QString& why) {
+  if (QWidget* ed = editor(key); ed && !qobject_cast<SliderSpin*>(ed)) setFieldError(ed, why);
+  auto it = errors_.find(key);
+  if (it == errors_.end()) return;
+  it->second->setText(why);
+  it->second->setVisible(!why.isEmpty());
+}
+
 ParamForm::ParamForm(const ModelDesc& desc, QWidget* parent) : QWidget(parent), desc_(desc) {
+  // One number format in every field, whatever the desktop's locale.
+  useNumericLocale(this);
   form_ = new QFormLayout(this);
   form_->setContentsMargins(0, 0, 0, 0);
   // Labels wrap inside their column instead of pushing the editor onto a row of
@@ -89,6 +137,24 @@ ParamForm::ParamForm(const ModelDesc& desc, QWidget* parent) : QWidget(parent), 
         }
       });
     }
+    // The reason a typed value is not used, under its field (hidden while fine).
+    auto* holder = new QWidget(this);
+    auto* v = new QVBoxLayout(holder);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(2);
+    field->setParent(holder);
+    v->addWidget(field);
+    auto* err = new QLabel(holder);
+    err->setWordWrap(true);
+    err->setStyleSheet("color: #b00020;");
+    err->hide();
+    v->addWidget(err);
+    errors_[p.key] = err;
+    if (auto* ss = qobject_cast<SliderSpin*>(ed)) {
+      const std::string k = p.key;
+      connect(ss, &SliderSpin::errorChanged, this, [this, k](const QString& why) { showError(k, why); });
+    }
+    field = holder;
     auto* label = new QLabel(labelFor(p), this);
     label->setWordWrap(true);
     label->setMinimumWidth(125);
@@ -116,14 +182,29 @@ QWidget* ParamForm::makeEditor(const ParamDesc& p) {
       if (!fitsInt(p)) {
         auto* e = new SliderSpin(p, false, this);
         e->spin()->setDecimals(0);
+        e->setInteger(true);
         connect(e, &SliderSpin::edited, this, [this, key](double v) { emit numberEdited(key, std::round(v)); });
         return e;
       }
       auto* e = new QSpinBox(this);
-      e->setRange(static_cast<int>(p.min), static_cast<int>(p.max));
+      // Any whole number can be typed; out of range it is marked and kept (not
+      // clamped back without a word).
+      e->setRange(-1000000000, 1000000000);
       e->setValue(static_cast<int>(p.def));
       e->setKeyboardTracking(false);
-      connect(e, &QSpinBox::valueChanged, this, [this, key](int v) { emit numberEdited(key, v); });
+      shownInt_[p.key] = p.def;
+      connect(e, &QSpinBox::valueChanged, this, [this, key, &p](int v) {
+        if (!p.inRange(v)) {
+          showError(p.key, QString("%1 is out of range: %2 needs %3. The run keeps %4 until this is fixed.")
+                               .arg(v)
+                               .arg(qs(p.label), qs(p.rangeText()).replace("value", qs(p.key)))
+                               .arg(formatNumber(shownInt_[p.key])));
+          return;
+        }
+        showError(p.key, QString());
+        shownInt_[p.key] = v;
+        emit numberEdited(key, v);
+      });
       return e;
     }
     case ParamKind::Bool: {
@@ -140,14 +221,22 @@ QWidget* ParamForm::makeEditor(const ParamDesc& p) {
       return e;
     }
     case ParamKind::Text: {
+      if (p.key == "points" && p.array) {
+        auto* e = new PointsEditor(this);
+        connect(e, &PointsEditor::edited, this, [this, key](const QString& j) { emit textEdited(key, j); });
+        return e;
+      }
       auto* e = new QLineEdit(this);
       e->setText(qs(p.defText));
       if (p.optional) e->setPlaceholderText("(not set)");
-      connect(e, &QLineEdit::editingFinished, this, [this, key, e]() {
-        if (e->isModified()) {
-          e->setModified(false);
-          emit textEdited(key, e->text());
-        }
+      if (p.array && p.doc.find("[x, y] or [x, y, z]") != std::string::npos) e->setPlaceholderText("[x, y]");
+      connect(e, &QLineEdit::editingFinished, this, [this, key, e, &p]() {
+        if (!e->isModified() && errorOf(p.key).isEmpty()) return;
+        const QString why = arrayProblem(p, e->text());
+        showError(p.key, why);
+        if (!why.isEmpty()) return;  // the user's text stays, marked, until fixed
+        e->setModified(false);
+        emit textEdited(key, e->text());
       });
       return e;
     }
@@ -176,8 +265,13 @@ void ParamForm::setValues(const ParamValues& values) {
         if (auto* ss = qobject_cast<SliderSpin*>(ed)) {
           ss->setValue(set ? values.get(p.key) : p.def);
         } else if (auto* sp = qobject_cast<QSpinBox*>(ed)) {
+          const double v = set ? values.get(p.key) : p.def;
+          // A bad value the document did not take stays in view, marked.
+          if (!errorOf(p.key).isEmpty() && v == shownInt_[p.key]) break;
+          showError(p.key, QString());
+          shownInt_[p.key] = v;
           const QSignalBlocker b(sp);
-          sp->setValue(static_cast<int>(set ? values.get(p.key) : p.def));
+          sp->setValue(static_cast<int>(v));
         }
         break;
       case ParamKind::Bool: {
@@ -195,10 +289,15 @@ void ParamForm::setValues(const ParamValues& values) {
         break;
       }
       case ParamKind::Text: {
-        auto* le = static_cast<QLineEdit*>(ed);
         bool has = false;
         for (const auto& [k, v] : values.texts()) has = has || k == p.key;
         const QString t = qs(has ? values.text(p.key) : p.defText);
+        if (auto* pe = qobject_cast<PointsEditor*>(ed)) {
+          pe->setJson(t);
+          break;
+        }
+        auto* le = static_cast<QLineEdit*>(ed);
+        if (!errorOf(p.key).isEmpty()) break;  // the user's text stays until fixed
         if (le->text() != t && !le->hasFocus()) {
           const QSignalBlocker b(le);
           le->setText(t);

@@ -13,6 +13,7 @@
 #include "util/param.h"
 
 class QFormLayout;
+class QLabel;
 
 namespace cl::gui {
 
@@ -31,6 +32,10 @@ class ParamForm : public QWidget {
   // "Proportional gain [u/mm]".
   static QString labelFor(const ParamDesc& p);
   static QString tooltipFor(const ParamDesc& p);
+  // Why the text in a key's field is not used (empty: it is); see setFieldError.
+  QString errorOf(const std::string& key) const;
+  // Checks the text of an array parameter; empty when it is fine.
+  static QString arrayProblem(const ParamDesc& p, const QString& text);
 
  signals:
   void numberEdited(const QString& key, double value);
@@ -40,11 +45,14 @@ class ParamForm : public QWidget {
 
  private:
   QWidget* makeEditor(const ParamDesc& p);
+  void showError(const std::string& key, const QString& why);
 
   const ModelDesc& desc_;
   QFormLayout* form_ = nullptr;
   std::map<std::string, QWidget*> editors_;
   std::map<std::string, QWidget*> enablers_;  // check boxes of optional parameters
+  std::map<std::string, QLabel*> errors_;    // inline reason under a bad field
+  std::map<std::string, double> shownInt_;      // value shown by an integer spin box
 };
 
 }  // namespace cl::gui

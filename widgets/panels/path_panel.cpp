@@ -21,6 +21,7 @@
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
+#include "util/number_format.h"
 #include "sim/scenario.h"
 
 namespace cl::gui {
@@ -35,6 +36,7 @@ QString pathTypeForFile(const QString& file) {
 
 PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWidget* parent)
     : QWidget(parent), doc_(doc), draw_(draw), tool_(tool) {
+  useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
 
   auto* pathBox = new QGroupBox("Path", this);
