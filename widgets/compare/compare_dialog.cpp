@@ -12,14 +12,16 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 
 #include "control/contour_controller.h"
 #include "estimate/contour_estimator.h"
 #include "export/result_export.h"
-#include "plots/palette.h"
 #include "util/error.h"
+#include "util/help_text.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -45,11 +47,11 @@ QListWidget* modelList(const std::vector<const ModelDesc*>& table, QWidget* pare
     item->setCheckState(Qt::Unchecked);
     item->setToolTip(doc);
   };
-  add("none", "none", "No model / no contour controller (the axis loops alone).");
+  add("none", "none", "No estimator / no contour controller (the axis loops alone).");
   for (const ModelDesc* d : table)
     if (d->type != "none")  // some tables list "none" themselves
       add(QString::fromStdString(d->type), QString::fromStdString(d->label.empty() ? d->type : d->label),
-        QString::fromStdString(d->doc));
+        "<p>" + helpHtml(d->doc) + "</p>");
   list->setMinimumHeight(150);
   return list;
 }
@@ -77,6 +79,7 @@ std::vector<std::string> toStd(const QStringList& l) {
 
 CompareDialog::CompareDialog(Scenario base, std::shared_ptr<const geo::Curve> path, QWidget* parent)
     : QDialog(parent) {
+  useNumericLocale(this);
   setWindowTitle("Compare estimators and contour controllers");
   auto* lay = new QVBoxLayout(this);
   title_ = new QLabel(this);
@@ -98,15 +101,17 @@ CompareDialog::CompareDialog(Scenario base, std::shared_ptr<const geo::Curve> pa
   run_ = new QPushButton("&Run comparison", this);
   cancel_ = new QPushButton("Cancel", this);
   progress_ = new QProgressBar(this);
-  progress_->setFormat("%v of %m runs");
   progress_->setRange(0, 1);
   progress_->setValue(0);
+  progress_->setFormat("Not started");
   runRow->addWidget(run_);
   runRow->addWidget(cancel_);
   runRow->addWidget(progress_, 1);
   lay->addLayout(runRow);
 
-  table_ = new QTableWidget(0, 6, this);
+  // Its real column names from the start, not 1 ... 6 while it is empty.
+  table_ = new QTableWidget(0, static_cast<int>(compareHeader().size()), this);
+  table_->setHorizontalHeaderLabels(compareHeader());
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -135,8 +140,16 @@ CompareDialog::CompareDialog(Scenario base, std::shared_ptr<const geo::Curve> pa
   connect(exportTable_, &QPushButton::clicked, this, [this]() { exportDialog(false); });
   connect(exportPdf_, &QPushButton::clicked, this, [this]() { exportDialog(true); });
   connect(close, &QPushButton::clicked, this, &QDialog::reject);
-  connect(estimators_, &QListWidget::itemChanged, this, &CompareDialog::updateButtons);
-  connect(controllers_, &QListWidget::itemChanged, this, &CompareDialog::updateButtons);
+  // A new selection is a new question: the old table no longer answers it.
+  auto selectionChanged = [this]() {
+    if (result_) {
+      result_.reset();
+      table_->setRowCount(0);
+    }
+    updateButtons();
+  };
+  connect(estimators_, &QListWidget::itemChanged, this, selectionChanged);
+  connect(controllers_, &QListWidget::itemChanged, this, selectionChanged);
   poll_.setInterval(50);
   connect(&poll_, &QTimer::timeout, this, &CompareDialog::poll);
   resize(760, 620);
@@ -153,6 +166,9 @@ CompareDialog::~CompareDialog() {
 void CompareDialog::setBase(Scenario base, std::shared_ptr<const geo::Curve> path) {
   base_ = std::move(base);
   path_ = std::move(path);
+  // The path's dimension decides which estimators can run; without a built path
+  // the scenario's axis count says it (a 3-D path needs the Z axis).
+  pathDim_ = path_ ? path_->dim() : (base_.naxes() == 3 ? 3 : 2);
   title_->setText("<b>Scenario:</b> " + QString::fromStdString(base_.name).toHtmlEscaped() +
                   "<br>Each checked estimator runs in the loop of each checked contour controller.");
   if (checkedEstimators().isEmpty() && checkedControllers().isEmpty())
@@ -171,10 +187,28 @@ void CompareDialog::setSelection(const QStringList& estimators, const QStringLis
 QStringList CompareDialog::checkedEstimators() const { return checked(estimators_); }
 QStringList CompareDialog::checkedControllers() const { return checked(controllers_); }
 
+ComparePlan CompareDialog::plan() const {
+  return planCompare(toStd(checkedEstimators()), toStd(checkedControllers()), pathDim_);
+}
+
 void CompareDialog::updateButtons() {
-  const int n = static_cast<int>(checkedEstimators().size() * checkedControllers().size());
+  const ComparePlan p = plan();
+  const int n = static_cast<int>(p.runs.size());
   run_->setEnabled(!busy() && n > 0);
-  run_->setText(n > 0 ? QString("&Run %1 run(s)").arg(n) : QString("&Run comparison"));
+  run_->setText(n > 0 ? QString("&Run %1 run%2").arg(n).arg(n == 1 ? "" : "s") : QString("&Run comparison"));
+  if (!busy()) {
+    // Before a run: what the checked boxes will run and what they leave out.
+    if (!result_) {
+      progress_->setRange(0, std::max(n, 1));
+      progress_->setValue(0);
+      progress_->setFormat(n > 0 ? QString("Not started: %1 run%2").arg(n).arg(n == 1 ? "" : "s")
+                                 : QString("Nothing to run"));
+      QString text = n > 0 ? QString("%1 run%2 will run.").arg(n).arg(n == 1 ? "" : "s")
+                           : QString("Check at least one estimator and one contour controller.");
+      for (const std::string& s : p.skipped) text += "<br>Not run: " + QString::fromStdString(s).toHtmlEscaped() + ".";
+      status_->setText(text);
+    }
+  }
   cancel_->setEnabled(busy());
   exportTable_->setEnabled(!busy() && result_ != nullptr);
   exportPdf_->setEnabled(!busy() && result_ != nullptr);
@@ -206,8 +240,10 @@ void CompareDialog::run() {
     }
   });
   connect(thread_, &QThread::finished, this, &CompareDialog::onThreadDone);
-  progress_->setRange(0, 1);
+  const int n = static_cast<int>(plan().runs.size());
+  progress_->setRange(0, std::max(n, 1));
   progress_->setValue(0);
+  progress_->setFormat("%v of %m runs");
   status_->setText("Running…");
   thread_->start();
   poll_.start();
@@ -237,7 +273,9 @@ void CompareDialog::onThreadDone() {
   if (ok) {
     result_ = std::move(job_->out);
     showResult();
+    progress_->setFormat(QString("%1 of %1 runs done").arg(result_->results.size()));
   } else {
+    progress_->setFormat("Stopped: %v of %m runs");
     status_->setText(job_->cancelled ? QString("Cancelled; the previous table (if any) is kept.")
                                      : "<span style='color:#b00020'>" +
                                            QString::fromStdString(job_->error).toHtmlEscaped() + "</span>");
@@ -261,7 +299,8 @@ void CompareDialog::showResult() {
     }
   int unstable = 0;
   for (const auto& r : result_->results) unstable += r.unstable ? 1 : 0;
-  QString text = QString("%1 run(s)").arg(result_->results.size());
+  const std::size_t n = result_->results.size();
+  QString text = QString("%1 run%2").arg(n).arg(n == 1 ? "" : "s");
   if (unstable) text += QString(", %1 diverged (marked unstable)").arg(unstable);
   text += ".";
   for (const std::string& s : result_->skipped) text += "<br>Not run: " + QString::fromStdString(s).toHtmlEscaped() + ".";
@@ -275,9 +314,9 @@ bool CompareDialog::exportTo(const QString& file, QString* error) {
   }
   const QString ext = QFileInfo(file).suffix().toLower();
   if (ext == "pdf") return writeReportPdf(compareReport(*result_), file, error);
-  if (ext == "md" || ext == "markdown")
-    return writeTextFile(file, study::studyMarkdown(result_->spec, result_->results), error);
-  return writeTextFile(file, study::studyCsv(result_->spec, result_->results), error);
+  // The table as shown: the same names and units (µm) as on screen.
+  if (ext == "md" || ext == "markdown") return writeTextFile(file, compareMarkdown(*result_), error);
+  return writeTextFile(file, compareCsv(*result_), error);
 }
 
 void CompareDialog::exportDialog(bool pdf) {

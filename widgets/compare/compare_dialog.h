@@ -33,6 +33,10 @@ class CompareDialog : public QDialog {
   void setSelection(const QStringList& estimators, const QStringList& controllers);
   QStringList checkedEstimators() const;
   QStringList checkedControllers() const;
+  // What the checked boxes will run (issue 17.12: the button's count is this).
+  ComparePlan plan() const;
+  QPushButton* runButton() const { return run_; }
+  QProgressBar* progressBar() const { return progress_; }
 
   void run();
   void cancel();
@@ -58,6 +62,7 @@ class CompareDialog : public QDialog {
 
   Scenario base_;
   std::shared_ptr<const geo::Curve> path_;
+  int pathDim_ = 2;
   QLabel* title_ = nullptr;
   QListWidget* estimators_ = nullptr;
   QListWidget* controllers_ = nullptr;
