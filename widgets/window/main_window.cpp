@@ -62,6 +62,7 @@ MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
 
   buildDocks();
   buildMenus();
+  setupAutosave();
 
   connect(doc_, &ScenarioDocument::changed, this, &MainWindow::onDocumentChanged);
   connect(doc_, &ScenarioDocument::fileNameChanged, this, &MainWindow::updateTitle);

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QString>
 #include <QTimer>
+
+#include <functional>
 
 #include "runner/run_types.h"
 #include "window/session_store.h"
@@ -15,6 +18,7 @@ class QMenu;
 
 namespace cl::gui {
 
+class Autosave;
 class CentralViews;
 class CompareDialog;
 class ControlPanel;
@@ -31,6 +35,9 @@ class SimRunner;
 struct WindowOptions {
   // false for screenshots and tests: nothing read from or written to QSettings.
   bool persist = true;
+  // Folder of the autosave and its lock (util/autosave.h); empty: the
+  // application's data folder when `persist`, else no autosave.
+  QString autosaveDir;
 };
 
 class MainWindow : public QMainWindow {
@@ -44,6 +51,18 @@ class MainWindow : public QMainWindow {
   bool openScenario(const QString& file, QString* error = nullptr);
   // A dropped or opened file: scenarios (.json) open, path files become the path.
   bool openAnyFile(const QString& file, QString* error = nullptr);
+  // As a user opens a scenario (menus, drop): asks first when there is unsaved
+  // work (maybeSave), then opens. False if the user cancelled or it failed.
+  bool openWithPrompt(const QString& file, QString* error = nullptr);
+  // Unsaved work (edits, a drawn or G-code path, a trained net): asks Save /
+  // Discard / Cancel; true when it is fine to replace the document.
+  bool maybeSave(const QString& before);
+  // The questions the window asks (save before a load, restore an autosave);
+  // tests replace it. Returns the button chosen from `buttons`.
+  std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                            QMessageBox::StandardButtons buttons)>
+      ask;
+  Autosave* autosave() const { return autosave_; }
   bool saveScenario(const QString& file, QString* error = nullptr);
   // Writes the PDF report of the shown result (export/report_pdf.h).
   bool exportReport(const QString& file, QString* error = nullptr);
@@ -83,6 +102,8 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void buildMenus();
   void buildFileMenu();
+  void setupAutosave();
+  bool offerRecovery();
   void rebuildRecentMenu();
   void onDocumentChanged();
   void onResult(const RunOutputPtr& out);
@@ -114,6 +135,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* docks_[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
   QMenu* recentMenu_ = nullptr;
   CompareDialog* compare_ = nullptr;
+  Autosave* autosave_ = nullptr;
   QTimer progressDelay_;
   QString lastExportDir_;
 };

@@ -10,6 +10,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QStandardPaths>
+#include <QUndoStack>
 
 #include "document/rebase.h"
 #include "document/scenario_document.h"
@@ -18,8 +20,12 @@
 #include "export/result_export.h"
 #include "panels/path_panel.h"
 #include "plots/plot_widget.h"
+#include "draw/draw_model.h"
 #include "runner/sim_runner.h"
+#include "util/atomic_save.h"
+#include "util/autosave.h"
 #include "util/error.h"
+#include "util/undo_keys.h"
 #include "window/central_views.h"
 #include "window/main_window.h"
 #include "window/presets.h"
@@ -34,7 +40,12 @@ void MainWindow::buildMenus() {
   QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
-  redo->setShortcut(QKeySequence::Redo);
+  redo->setShortcuts(QKeySequence::Redo);
+  // From anywhere: floating docks and the Compare dialog included, and past a
+  // focused number field (util/undo_keys.h).
+  undo->setShortcutContext(Qt::ApplicationShortcut);
+  redo->setShortcutContext(Qt::ApplicationShortcut);
+  new UndoKeys(this);
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
@@ -90,7 +101,7 @@ void MainWindow::buildFileMenu() {
       if (!target) target = presets->addMenu(folder);
     }
     const QString path = dir + "/" + rel;
-    target->addAction(QFileInfo(rel).completeBaseName(), this, [this, path]() { openScenario(path); });
+    target->addAction(QFileInfo(rel).completeBaseName(), this, [this, path]() { openWithPrompt(path); });
   }
   file->addSeparator();
   file->addAction("&Save", QKeySequence::Save, this, &MainWindow::actSave);
@@ -108,7 +119,7 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   const QStringList recent = store_.recentFiles();
   if (recent.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
-  for (const QString& f : recent) recentMenu_->addAction(f, this, [this, f]() { openScenario(f); });
+  for (const QString& f : recent) recentMenu_->addAction(f, this, [this, f]() { openWithPrompt(f); });
 }
 
 bool MainWindow::openScenario(const QString& file, QString* error) {
@@ -130,8 +141,103 @@ bool MainWindow::openScenario(const QString& file, QString* error) {
   return false;
 }
 
+bool MainWindow::openWithPrompt(const QString& file, QString* error) {
+  if (!maybeSave("opening " + QFileInfo(file).fileName())) {
+    if (error) *error = "cancelled";
+    return false;
+  }
+  return openScenario(file, error);
+}
+
+bool MainWindow::maybeSave(const QString& before) {
+  if (!doc_->isModified()) return true;
+  // Name what would be lost, as the user made it.
+  const Scenario& s = doc_->scenario();
+  const std::string type = s.path.is_object() ? s.path.value("type", std::string()) : std::string();
+  QStringList what{"edits"};
+  if (type == "gcode") what << "a G-code path";
+  else if (type == "dxf" || type == "csv") what << "a path from a file";
+  else if (draw_->complete() && !draw_->points().empty()) what << "a drawn path";
+  const RunOutputPtr out = runner_->latest();
+  if (out && out->scenario.contourController.type == "neuro" && out->scenario.iterations() > 1)
+    what << QString("a network trained over %1 passes (saving the scenario keeps its seed and passes, which "
+                    "train the same network again)")
+                .arg(out->scenario.iterations());
+  const QString name = doc_->fileName().isEmpty() ? QString("The scenario") : QFileInfo(doc_->fileName()).fileName();
+  const QMessageBox::StandardButton b =
+      ask("Unsaved changes",
+          QString("%1 has unsaved work: %2.\n\nSave it before %3? (Opening can also be undone with Edit > Undo.)")
+              .arg(name, what.join(", "), before),
+          QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (b == QMessageBox::Cancel) return false;
+  if (b != QMessageBox::Save) return true;
+  actSave();
+  return !doc_->isModified();
+}
+
+void MainWindow::setupAutosave() {
+  if (!ask)
+    ask = [this](const QString& title, const QString& text, QMessageBox::StandardButtons buttons) {
+      return QMessageBox::question(this, title, text, buttons);
+    };
+  QString dir = opt_.autosaveDir;
+  if (dir.isEmpty() && opt_.persist) dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  if (dir.isEmpty()) return;
+  autosave_ = new Autosave(dir, this);
+  if (!autosave_->active()) {
+    // Another instance owns the autosave; this one must not overwrite it.
+    status_->showMessage("Autosave is off: another ContourLab window owns " + autosave_->lockFile());
+    return;
+  }
+  autosave_->setSource([this]() {
+    Autosave::Snapshot s;
+    s.scenarioJson = QString::fromStdString(io::writeScenario(doc_->scenario()));
+    s.file = doc_->fileName();
+    s.baseDir = QString::fromStdString(doc_->scenario().baseDir);
+    return s;
+  });
+  connect(doc_, &ScenarioDocument::changed, autosave_, [this]() {
+    if (doc_->isModified()) autosave_->schedule();
+    else autosave_->clear();
+  });
+  connect(doc_->undoStack(), &QUndoStack::cleanChanged, autosave_, [this](bool clean) {
+    if (clean) autosave_->clear();
+  });
+}
+
+bool MainWindow::offerRecovery() {
+  if (!autosave_ || autosave_->recovery().scenarioJson.isEmpty()) return false;
+  const Autosave::Snapshot r = autosave_->recovery();
+  autosave_->dropRecovery();
+  const QString from = r.file.isEmpty() ? QString("an unsaved scenario") : QFileInfo(r.file).fileName();
+  const QMessageBox::StandardButton b =
+      ask("Restore unsaved work",
+          QString("ContourLab did not close cleanly last time. Restore the edits of %1 autosaved at %2?")
+              .arg(from, autosave_->recoveryTime().toString("yyyy-MM-dd HH:mm:ss")),
+          QMessageBox::Yes | QMessageBox::No);
+  if (b != QMessageBox::Yes) {
+    autosave_->clear();
+    return false;
+  }
+  const QString name =
+      QDir(r.baseDir.isEmpty() ? QDir::currentPath() : r.baseDir).filePath("(autosave).json");
+  try {
+    io::LoadedScenario ls = io::readScenarioText(r.scenarioJson.toStdString(), name.toStdString());
+    doc_->load(std::move(ls), r.file);
+    doc_->undoStack()->resetClean();
+    autosave_->writeNow();
+    status_->showMessage("Restored the autosaved edits of " + from);
+    return true;
+  } catch (const InputError& e) {
+    status_->showError("could not restore the autosave: " + QString::fromStdString(e.formatted()));
+  } catch (const std::exception& e) {
+    status_->showError("could not restore the autosave: " + QString::fromUtf8(e.what()));
+  }
+  return false;
+}
+
 bool MainWindow::openAnyFile(const QString& file, QString* error) {
-  if (file.endsWith(".json", Qt::CaseInsensitive)) return openScenario(file, error);
+  if (file.endsWith(".json", Qt::CaseInsensitive)) return openWithPrompt(file, error);
   QString err;
   if (pathPanel_->usePathFile(file, &err)) {
     status_->showMessage("Path from " + QFileInfo(file).fileName());
@@ -159,6 +265,9 @@ bool MainWindow::saveScenario(const QString& file, QString* error) {
 }
 
 void MainWindow::restoreLastSession() {
+  // An autosave left by a session that did not close comes first: it is newer
+  // than anything the last clean close stored.
+  if (offerRecovery()) return;
   const SessionStore::LastScenario last = store_.last();
   if (!last.text.isEmpty()) {
     // Unsaved edits of the last session; the fake file name only sets the folder
@@ -191,7 +300,7 @@ void MainWindow::actOpen() {
   const QString f = QFileDialog::getOpenFileName(
       this, "Open", QFileInfo(doc_->fileName()).absolutePath(),
       "Scenarios and paths (*.json *.ngc *.nc *.gcode *.tap *.dxf *.csv);;Scenarios (*.json);;All files (*)");
-  if (!f.isEmpty()) openAnyFile(f);
+  if (!f.isEmpty()) openAnyFile(f);  // a scenario asks about unsaved work first
 }
 
 void MainWindow::actSave() {
@@ -217,7 +326,7 @@ void MainWindow::actExportPlots() {
     // The 3-D view exports as a picture only.
     const QString f = plotFileName(r.file, currentName, false, ImageFormat::Png);
     const QImage img = views_->render3D(QSize(r.image.width, r.image.height));
-    if (img.isNull() || !img.save(f)) return status_->showError("could not export the 3-D view to " + f);
+    if (!saveImageAtomically(img, f, "PNG")) return status_->showError("could not export the 3-D view to " + f);
     return status_->showMessage("Exported " + f);
   }
   const QStringList files = exportPlots(views_->plots(), current, r, &err);
