@@ -9,6 +9,7 @@
 #include <QTimer>
 
 #include <functional>
+#include <utility>
 
 #include "runner/run_types.h"
 #include "window/session_store.h"
@@ -33,6 +34,10 @@ class ScenarioDocument;
 class SimRunner;
 
 struct WindowOptions {
+  // A constructor, not aggregate initialisation: WindowOptions{false} stays valid
+  // as members are added.
+  WindowOptions(bool persistSettings = true, QString autosave = QString())  // NOLINT(google-explicit-constructor)
+      : persist(persistSettings), autosaveDir(std::move(autosave)) {}
   // false for screenshots and tests: nothing read from or written to QSettings.
   bool persist = true;
   // Folder of the autosave and its lock (util/autosave.h); empty: the
