@@ -147,6 +147,7 @@ CompareDialog::CompareDialog(Scenario base, std::shared_ptr<const geo::Curve> pa
       table_->setRowCount(0);
     }
     updateButtons();
+    describePlan();
   };
   connect(estimators_, &QListWidget::itemChanged, this, selectionChanged);
   connect(controllers_, &QListWidget::itemChanged, this, selectionChanged);
@@ -176,12 +177,14 @@ void CompareDialog::setBase(Scenario base, std::shared_ptr<const geo::Curve> pat
   result_.reset();
   table_->setRowCount(0);
   updateButtons();
+  describePlan();
 }
 
 void CompareDialog::setSelection(const QStringList& estimators, const QStringList& controllers) {
   check(estimators_, estimators);
   check(controllers_, controllers);
   updateButtons();
+  describePlan();
 }
 
 QStringList CompareDialog::checkedEstimators() const { return checked(estimators_); }
@@ -191,24 +194,25 @@ ComparePlan CompareDialog::plan() const {
   return planCompare(toStd(checkedEstimators()), toStd(checkedControllers()), pathDim_);
 }
 
-void CompareDialog::updateButtons() {
+void CompareDialog::describePlan() {
+  // Before a run: what the checked boxes will run and what they leave out.
+  if (busy()) return;
   const ComparePlan p = plan();
   const int n = static_cast<int>(p.runs.size());
+  progress_->setRange(0, std::max(n, 1));
+  progress_->setValue(0);
+  progress_->setFormat(n > 0 ? QString("Not started: %1 run%2").arg(n).arg(n == 1 ? "" : "s")
+                             : QString("Nothing to run"));
+  QString text = n > 0 ? QString("%1 run%2 will run.").arg(n).arg(n == 1 ? "" : "s")
+                       : QString("Check at least one estimator and one contour controller.");
+  for (const std::string& s : p.skipped) text += "<br>Not run: " + QString::fromStdString(s).toHtmlEscaped() + ".";
+  status_->setText(text);
+}
+
+void CompareDialog::updateButtons() {
+  const int n = static_cast<int>(plan().runs.size());
   run_->setEnabled(!busy() && n > 0);
   run_->setText(n > 0 ? QString("&Run %1 run%2").arg(n).arg(n == 1 ? "" : "s") : QString("&Run comparison"));
-  if (!busy()) {
-    // Before a run: what the checked boxes will run and what they leave out.
-    if (!result_) {
-      progress_->setRange(0, std::max(n, 1));
-      progress_->setValue(0);
-      progress_->setFormat(n > 0 ? QString("Not started: %1 run%2").arg(n).arg(n == 1 ? "" : "s")
-                                 : QString("Nothing to run"));
-      QString text = n > 0 ? QString("%1 run%2 will run.").arg(n).arg(n == 1 ? "" : "s")
-                           : QString("Check at least one estimator and one contour controller.");
-      for (const std::string& s : p.skipped) text += "<br>Not run: " + QString::fromStdString(s).toHtmlEscaped() + ".";
-      status_->setText(text);
-    }
-  }
   cancel_->setEnabled(busy());
   exportTable_->setEnabled(!busy() && result_ != nullptr);
   exportPdf_->setEnabled(!busy() && result_ != nullptr);

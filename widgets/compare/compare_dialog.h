@@ -58,6 +58,7 @@ class CompareDialog : public QDialog {
   void onThreadDone();
   void showResult();
   void updateButtons();
+  void describePlan();
   void exportDialog(bool pdf);
 
   Scenario base_;
