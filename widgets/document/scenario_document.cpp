@@ -164,7 +164,8 @@ void ScenarioDocument::setNumber(const Target& t, const std::string& key, double
 }
 
 void ScenarioDocument::setText(const Target& t, const std::string& key, const std::string& v) {
-  const QString name = qs(targetName(s_, t) + "." + key);
+  // Text edits are discrete (a field committed, a row added or deleted in the
+  // points table): each is its own step, they do not merge like a drag.
   const QString what = qs(targetLabel(s_, t)) + " " + keyLabel(s_, t, key);
   edit(changeText(what, currentText(s_, t, key), shortText(qs(v))), [&](Scenario& s) {
     if (t.block == Block::Path) {
@@ -173,7 +174,7 @@ void ScenarioDocument::setText(const Target& t, const std::string& key, const st
       return;
     }
     if (ParamValues* pv = valuesAt(s, t)) pv->setText(key, v);
-  }, name);
+  });
 }
 
 void ScenarioDocument::clearKey(const Target& t, const std::string& key) {
