@@ -39,6 +39,9 @@ TEST(CuttingPanel, ShowsTheModelForceAndAppliesTheCut) {
   c.feedMmMin = w.document()->scenario().feed.get("rate_mm_s") * 60.0;
   const cutting::Forces avg = cutting::averageForces(c, {4047.0, 0.5076});
   EXPECT_TRUE(p->summary()->text().contains(QString("F_x %1 N").arg(avg.fx, 0, 'f', 2))) << p->summary()->text().toStdString();
+  // The feed in the window's unit (issue 17.9), not the paper's mm/min.
+  EXPECT_TRUE(p->summary()->text().contains("feed 1.417 mm/s (")) << p->summary()->text().toStdString();
+  EXPECT_FALSE(p->summary()->text().contains("mm/min"));
 
   p->applyBox()->setChecked(true);
   ASSERT_TRUE(w.document()->scenario().cutting.is_object());
