@@ -12,6 +12,9 @@ add_library(contourlab_widgets STATIC
   runner/run_types.h runner/mailbox.h runner/mailbox.cpp
   runner/sim_worker.h runner/sim_worker.cpp runner/sim_runner.h runner/sim_runner.cpp
   runner/validate.h runner/validate.cpp
+  util/atomic_save.h util/atomic_save.cpp util/autosave.h util/autosave.cpp
+  util/undo_keys.h util/undo_keys.cpp util/number_format.h util/number_format.cpp
+  util/field_error.h util/field_error.cpp util/help_text.h util/help_text.cpp
   document/targets.h document/targets.cpp
   document/scenario_document.h document/scenario_document.cpp
   document/edit_command.h document/edit_command.cpp
@@ -24,7 +27,7 @@ add_library(contourlab_widgets STATIC
   panels/model_picker.h panels/model_picker.cpp panels/binding.h panels/binding.cpp
   panels/path_panel.h panels/path_panel.cpp panels/machine_panel.h panels/machine_panel.cpp
   panels/control_panel.h panels/control_panel.cpp panels/results_panel.h panels/results_panel.cpp
-  panels/cutting_panel.h panels/cutting_panel.cpp
+  panels/cutting_panel.h panels/cutting_panel.cpp panels/points_editor.h panels/points_editor.cpp
   plots/plot_widget.h plots/plot_widget.cpp plots/thinning.h plots/thinning.cpp
   plots/palette.h plots/palette.cpp plots/ballbar.h
   plots/xy_plot.h plots/xy_plot.cpp plots/polar_plot.h plots/polar_plot.cpp
