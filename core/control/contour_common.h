@@ -46,19 +46,16 @@ class ContourPid {
 enum class Inject { Error, Output };
 
 // Base of the controllers that compute one correction vector per sample and send
-// it to the place `inject` names. errorCorrection() is called before
-// outputCorrection() every sample (sim/simulation.cpp), so the correction is
-// computed there once.
+// it to the place `inject` names.
 class InjectingController : public ContourController {
  public:
   explicit InjectingController(Inject where) : inject_(where) {}
-  Vec3 errorCorrection(const SampleState& s, const ContourEstimate& e) final {
-    c_ = correction(s, e);
-    for (int a = s.naxes; a < 3; ++a) c_[a] = 0.0;
-    return inject_ == Inject::Error ? c_ : Vec3::Zero();
-  }
-  Vec3 outputCorrection(const SampleState&, const ContourEstimate&, const Vec3&) final {
-    return inject_ == Inject::Output ? c_ : Vec3::Zero();
+  ContourCorrection correct(const SampleState& s, const ContourEstimate& e) final {
+    Vec3 c = correction(s, e);
+    for (int a = s.naxes; a < 3; ++a) c[a] = 0.0;
+    ContourCorrection out;
+    (inject_ == Inject::Error ? out.error : out.output) = c;
+    return out;
   }
   Inject inject() const { return inject_; }
 
@@ -67,7 +64,6 @@ class InjectingController : public ContourController {
 
  private:
   Inject inject_;
-  Vec3 c_ = Vec3::Zero();
 };
 
 namespace contour {

@@ -1,9 +1,11 @@
 // Contour controllers that sit on top of the per-axis controllers: CCC (Koren),
 // variable-gain CCC (Koren & Lo), CEC (seed 002 Fig. 2), neuro-contouring (seed 000).
 //
-// Each sample the simulation asks first for a correction added to the axis
-// errors (before the axis controllers), then for one added to the axis
-// controller outputs (after them). A controller uses either or both.
+// Each sample the simulation asks once for both corrections: one added to the
+// axis errors (before the axis controllers) and one added to the axis controller
+// outputs (after them). A controller uses either or both; neither depends on the
+// axis controllers' outputs of this sample (what the previous sample commanded is
+// in SampleState::lastInput), so no caller has to keep two calls in order.
 #pragma once
 
 #include <memory>
@@ -15,6 +17,12 @@
 #include "util/param.h"
 
 namespace cl {
+
+// What a contour controller adds to the axis loops at one sample.
+struct ContourCorrection {
+  Vec3 error = Vec3::Zero();   // added to the axis errors, mm (the axis controllers shape it)
+  Vec3 output = Vec3::Zero();  // added to the axis controller outputs, plant input units
+};
 
 struct ContourControllerContext {
   double T = 1e-3;
@@ -32,13 +40,11 @@ class ContourController {
   virtual void reset(const ContourControllerContext& ctx, bool keepLearned) = 0;
   // Whether an estimator must run in the loop for this controller.
   virtual bool needsEstimate() const { return true; }
-  virtual Vec3 errorCorrection(const SampleState& s, const ContourEstimate& e) {
+  // Both corrections of this sample (components beyond s.naxes are 0). Called
+  // once per sample, in sample order; the default is no correction.
+  virtual ContourCorrection correct(const SampleState& s, const ContourEstimate& e) {
     (void)s; (void)e;
-    return Vec3::Zero();
-  }
-  virtual Vec3 outputCorrection(const SampleState& s, const ContourEstimate& e, const Vec3& axisOutputs) {
-    (void)s; (void)e; (void)axisOutputs;
-    return Vec3::Zero();
+    return {};
   }
   // Called after each pass (the neuro controller checks its weights here).
   virtual void endPass(int pass) { (void)pass; }

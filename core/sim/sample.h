@@ -18,6 +18,10 @@ struct SampleState {
   Vec3 pos = Vec3::Zero();     // measured tool position P(k), mm
   Vec3 vel = Vec3::Zero();     // measured tool velocity (backward difference), mm/s
   Vec3 err = Vec3::Zero();     // tracking error ref - pos, mm
+  // The plant input commanded at sample k-1 (axis controller outputs plus the
+  // contour controller's output correction, before saturation); 0 at k = 0 and
+  // wherever no loop runs (batch evaluation of a recorded trace).
+  Vec3 lastInput = Vec3::Zero();
 };
 
 }  // namespace cl

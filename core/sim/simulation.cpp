@@ -175,6 +175,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
     tracker.reset();
     Vec3 prevMeas = ref.p[0];
     for (int a = naxes; a < 3; ++a) prevMeas[a] = 0;
+    Vec3 lastInput = Vec3::Zero();  // the plant input commanded at the previous sample
 
     for (std::size_t k = 0; k < N; ++k) {
       if ((k & 4095) == 0) {
@@ -200,19 +201,19 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
       }
       st.vel = k > 0 ? Vec3((st.pos - prevMeas) / T) : Vec3::Zero();
       st.err = st.ref - st.pos;
+      st.lastInput = lastInput;
       prevMeas = st.pos;
 
       ContourEstimate ce;
       if (runEstimator) ce = est->update(st);
-      Vec3 errAdd = Vec3::Zero(), outAdd = Vec3::Zero();
-      if (hasCC) errAdd = cc->errorCorrection(st, ce);
+      // Both corrections from one call, before the axis controllers run.
+      ContourCorrection corr;
+      if (hasCC) corr = cc->correct(st, ce);
       Vec3 u = Vec3::Zero();
       for (int a = 0; a < naxes; ++a)
-        u[a] = axes[a].control(AxisControlInput{st.err[a] + errAdd[a], st.refVel[a], st.refAcc[a]});
-      if (hasCC) {
-        outAdd = cc->outputCorrection(st, ce, u);
-        u += outAdd;
-      }
+        u[a] = axes[a].control(AxisControlInput{st.err[a] + corr.error[a], st.refVel[a], st.refAcc[a]});
+      if (hasCC) u += corr.output;
+      lastInput = u;
 
       // The real contour error: exact distance from the true tool position to the path.
       geo::Nearest nr = tracker(truePos);

@@ -54,7 +54,8 @@ void BM_Neuro_ControllerSample(benchmark::State& state) {
     s.pos = s.ref - cl::Vec3(0.03, -0.02, 0);
     s.err = s.ref - s.pos;
     e.eps = 0.01;
-    benchmark::DoNotOptimize(c.outputCorrection(s, e, cl::Vec3(1, 2, 0)));
+    s.lastInput = cl::Vec3(1, 2, 0);
+    benchmark::DoNotOptimize(c.correct(s, e).output);
     if (++k == 100000) {  // stay on a bounded path
       k = 0;
       c.reset(cl::ContourControllerContext{1e-3, 2, nullptr}, true);

@@ -114,7 +114,12 @@ void NeuroController::learnFrom(const SampleState& s, const ContourEstimate& e) 
   if (!(m <= settings_.weightLimit)) unstable("weights", m, settings_.weightLimit, s.t);
 }
 
-Vec3 NeuroController::outputCorrection(const SampleState& s, const ContourEstimate& e, const Vec3& axisOutputs) {
+ContourCorrection NeuroController::correct(const SampleState& s, const ContourEstimate& e) {
+  if (samples_ > 0) {
+    // The total inputs u(t-1), u(t-2) for the sign estimate (the loop hands in u(t-1)).
+    prevPrevU_ = prevU_;
+    prevU_ = s.lastInput;
+  }
   if (samples_ == 0) {
     hist_.origin = s.ref;
     hist_.prevPos = s.pos;
@@ -141,14 +146,14 @@ Vec3 NeuroController::outputCorrection(const SampleState& s, const ContourEstima
     if (!(std::fabs(u) <= settings_.outputLimit)) unstable("output", u, settings_.outputLimit, s.t);
     out[a] = u;
   }
-  // History for the next sample (eq 20's c(t-1) and u^N(t-1); the total input for the sign).
+  // History for the next sample (eq 20's c(t-1) and u^N(t-1)).
   hist_.prevPos = s.pos;
   hist_.prevErr = s.err;
   hist_.prevNet = out;
-  prevPrevU_ = prevU_;
-  prevU_ = axisOutputs + out;
   ++samples_;
-  return out;
+  ContourCorrection c;
+  c.output = out;
+  return c;
 }
 
 NeuroWeights NeuroController::weights() const {

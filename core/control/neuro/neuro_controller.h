@@ -79,7 +79,8 @@ class NeuroController final : public ContourController {
   void reset(const ContourControllerContext& ctx, bool keepLearned) override;
   // The estimate only enters through beta E_c.
   bool needsEstimate() const override { return settings_.beta > 0; }
-  Vec3 outputCorrection(const SampleState& s, const ContourEstimate& e, const Vec3& axisOutputs) override;
+  // The net's output u^N as the output-side correction (eqs 3-4); learns first.
+  ContourCorrection correct(const SampleState& s, const ContourEstimate& e) override;
   void endPass(int pass) override;
 
   const NeuroSettings& settings() const { return settings_; }

@@ -2,6 +2,7 @@
 // discrete PID, Koren & Lo's gains and the distributor of seed 002 Fig. 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "control/ccc.h"
@@ -44,11 +45,12 @@ TEST(CccUnits, CorrectionIsGainTimesEstimateAlongTheGains) {
   c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
   SampleState s = sample2D();
   ContourEstimate e = estimate(0.04, Vec3(-0.6, 0.8, 0), Vec3::Zero());
-  Vec3 ce = c.errorCorrection(s, e);
+  const ContourCorrection cc = c.correct(s, e);
+  const Vec3 ce = cc.error;
   EXPECT_DOUBLE_EQ(ce.x(), 2.5 * 0.04 * -0.6);
   EXPECT_DOUBLE_EQ(ce.y(), 2.5 * 0.04 * 0.8);
   EXPECT_EQ(ce.z(), 0.0);
-  EXPECT_EQ(c.outputCorrection(s, e, Vec3::Zero()), Vec3::Zero());
+  EXPECT_EQ(cc.output, Vec3::Zero());
 }
 
 TEST(CccUnits, InjectOutputMovesTheCorrectionAfterTheAxisControllers) {
@@ -56,8 +58,9 @@ TEST(CccUnits, InjectOutputMovesTheCorrectionAfterTheAxisControllers) {
   c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
   SampleState s = sample2D();
   ContourEstimate e = estimate(0.1, Vec3(1, 0, 0), Vec3::Zero());
-  EXPECT_EQ(c.errorCorrection(s, e), Vec3::Zero());
-  EXPECT_EQ(c.outputCorrection(s, e, Vec3(5, 5, 0)), Vec3(0.2, 0, 0));
+  const ContourCorrection cc = c.correct(s, e);
+  EXPECT_EQ(cc.error, Vec3::Zero());
+  EXPECT_EQ(cc.output, Vec3(0.2, 0, 0));
 }
 
 TEST(CccUnits, PidIsTheBackwardRectangleAndBackwardDifference) {
@@ -72,11 +75,11 @@ TEST(CccUnits, PidIsTheBackwardRectangleAndBackwardDifference) {
     const double d = k == 0 ? 0.0 : 0.05 * (eps[k] - prev) / T;
     prev = eps[k];
     const double expect = 2.0 * (1.5 * eps[k] + integral + d);
-    EXPECT_NEAR(c.errorCorrection(s, estimate(eps[k], Vec3(0, 1, 0), Vec3::Zero())).y(), expect, 1e-15) << k;
+    EXPECT_NEAR(c.correct(s, estimate(eps[k], Vec3(0, 1, 0), Vec3::Zero())).error.y(), expect, 1e-15) << k;
   }
   // A fresh run starts from zero state.
   c.reset(ContourControllerContext{T, 2, nullptr}, false);
-  EXPECT_NEAR(c.errorCorrection(s, estimate(0.01, Vec3(0, 1, 0), Vec3::Zero())).y(), 2.0 * (1.5 * 0.01 + 10.0 * T * 0.01),
+  EXPECT_NEAR(c.correct(s, estimate(0.01, Vec3(0, 1, 0), Vec3::Zero())).error.y(), 2.0 * (1.5 * 0.01 + 10.0 * T * 0.01),
               1e-15);
 }
 
@@ -85,7 +88,7 @@ TEST(CccUnits, ZeroGainGivesAnExactZero) {
   c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
   SampleState s = sample2D();
   for (double eps : {0.5, -0.25, 1e-3}) {
-    Vec3 ce = c.errorCorrection(s, estimate(eps, Vec3(-0.6, 0.8, 0), Vec3::Zero()));
+    Vec3 ce = c.correct(s, estimate(eps, Vec3(-0.6, 0.8, 0), Vec3::Zero())).error;
     EXPECT_EQ(ce.x() + 1.0, 1.0);
     EXPECT_EQ(ce.y() + 1.0, 1.0);
   }
@@ -102,7 +105,7 @@ TEST(VgcccUnits, SplitsWithKorenAndLosVariableGains) {
   const Vec3 t = circle->tangent(s.refU);
   ASSERT_NEAR(t.y(), -1.0, 1e-15);
   // Whatever model supplies eps, the split is K_r = (-sin + kappa e_x / 2, cos + kappa e_y / 2).
-  Vec3 ce = c.errorCorrection(s, estimate(0.02, Vec3(9, 9, 0), Vec3::Zero()));
+  Vec3 ce = c.correct(s, estimate(0.02, Vec3(9, 9, 0), Vec3::Zero())).error;
   EXPECT_NEAR(ce.x(), 3.0 * 0.02 * (1.0 - 0.1 * 0.3 / 2), 1e-15);
   EXPECT_NEAR(ce.y(), 3.0 * 0.02 * (0.0 - 0.1 * -0.1 / 2), 1e-15);
 }
@@ -114,8 +117,9 @@ TEST(CecUnits, DistributesAlongTheContourErrorVector) {
   s.naxes = 3;
   // Tool 0.05 mm off the path along (0.6, 0, -0.8), right of travel.
   ContourEstimate e = estimate(0.05, Vec3(0.6, 0, -0.8), 0.05 * Vec3(0.6, 0, -0.8));
-  EXPECT_EQ(c.errorCorrection(s, e), Vec3::Zero());  // inject = output
-  Vec3 co = c.outputCorrection(s, e, Vec3::Zero());
+  const ContourCorrection cc = c.correct(s, e);
+  EXPECT_EQ(cc.error, Vec3::Zero());  // inject = output
+  const Vec3 co = cc.output;
   EXPECT_NEAR(co.x(), 7.0 * 0.05 * 0.6, 1e-15);
   EXPECT_NEAR(co.y(), 0.0, 1e-15);
   EXPECT_NEAR(co.z(), 7.0 * 0.05 * -0.8, 1e-15);
@@ -125,8 +129,10 @@ TEST(CecUnits, TwoAxesGetNoZCorrection) {
   ContourErrorController c(values(cecDesc(), {}));
   c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
   SampleState s = sample2D();
-  c.errorCorrection(s, estimate(0.05, Vec3(0, 0.6, 0.8), 0.05 * Vec3(0, 0.6, 0.8)));
-  EXPECT_EQ(c.outputCorrection(s, ContourEstimate{}, Vec3::Zero()).z(), 0.0);
+  const ContourCorrection cc = c.correct(s, estimate(0.05, Vec3(0, 0.6, 0.8), 0.05 * Vec3(0, 0.6, 0.8)));
+  EXPECT_GT(std::fabs(cc.output.y()), 0.0);  // the correction itself is real
+  EXPECT_EQ(cc.output.z(), 0.0);
+  EXPECT_EQ(cc.error, Vec3::Zero());
 }
 
 TEST(CecUnits, SignedIntegralUnwindsWhenTheToolCrossesThePath) {
@@ -140,8 +146,7 @@ TEST(CecUnits, SignedIntegralUnwindsWhenTheToolCrossesThePath) {
     for (int k = 0; k < 200; ++k) {
       const double eps = k < 100 ? 0.01 : -0.01;
       const Vec3 n(0, 1, 0);  // left normal; the vector tool -> path is eps n
-      c.errorCorrection(s, estimate(eps, n, eps * n));
-      out = c.outputCorrection(s, ContourEstimate{}, Vec3::Zero());
+      out = c.correct(s, estimate(eps, n, eps * n)).output;
     }
     return out.y();
   };

@@ -54,7 +54,8 @@ TEST(NeuroAlloc, NoAllocationPerSample) {
         s.pos = s.ref - Vec3(0.03 * std::sin(0.01 * k), 0.02, -0.01);
         s.err = s.ref - s.pos;
         e.eps = 0.01 * std::cos(0.02 * k);
-        return c.outputCorrection(s, e, Vec3(1, 2, -1));
+        s.lastInput = Vec3(1, 2, -1);
+        return c.correct(s, e).output;
       };
       step(0);  // the first sample of a pass
       const long before = gMallocs.load();

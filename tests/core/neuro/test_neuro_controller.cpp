@@ -28,19 +28,21 @@ NeuroWeights denseWeights(const NeuroSettings& st, int naxes, double phase) {
   return w;
 }
 
-SampleState sample(int k, const Vec3& ref, const Vec3& pos) {
+// lastInput: the total plant input the loop commanded at sample k - 1.
+SampleState sample(int k, const Vec3& ref, const Vec3& pos, const Vec3& lastInput = Vec3::Zero()) {
   SampleState s;
   s.k = k;
   s.t = k * 1e-3;
   s.ref = ref;
   s.pos = pos;
   s.err = ref - pos;
+  s.lastInput = lastInput;
   return s;
 }
 
 std::string unstableText(NeuroController& c, const SampleState& s, const ContourEstimate& e) {
   try {
-    c.outputCorrection(s, e, Vec3::Zero());
+    c.correct(s, e);
   } catch (const UnstableError& ex) {
     return ex.what();
   }
@@ -91,7 +93,9 @@ TEST(NeuroController, LearningStepIsMinusEtaTimesTheFiniteDifferenceGradientOfE)
     ContourEstimate e0;
     e0.eps = 0.02;
     e0.dir = Vec3(-0.6, 0.8, 0);
-    const Vec3 u0 = c.outputCorrection(s0, e0, Vec3(0.4, -0.2, 0));
+    const ContourCorrection cc0 = c.correct(s0, e0);
+    ASSERT_EQ(cc0.error, Vec3::Zero());  // the net's output enters after the axis controllers (eqs 3-4)
+    const Vec3 u0 = cc0.output;
 
     const Vec3 r1(1.05, 2.02, 0), cbar(1.01, 1.99, 0);
     const Vec3 kr(-0.6, 0.8, 0);
@@ -116,14 +120,14 @@ TEST(NeuroController, LearningStepIsMinusEtaTimesTheFiniteDifferenceGradientOfE)
     ASSERT_DOUBLE_EQ(u0.x(), check.u[0]);
 
     for (int k = 1; k < delay; ++k) {
-      c.outputCorrection(sample(k, Vec3(0.3 * k, 1.0, 0), Vec3(0.2, 0.9 * k, 0)), e0, Vec3::Zero());
+      c.correct(sample(k, Vec3(0.3 * k, 1.0, 0), Vec3(0.2, 0.9 * k, 0)), e0);
       ASSERT_EQ(c.net().parameters(), w0.net.parameters()) << "learned before t = d";
     }
     const Vec3 c1 = cbar + u0;
     ContourEstimate e1;
     e1.eps = epsBar - kr.dot(c1 - cbar);
     e1.dir = kr;
-    c.outputCorrection(sample(delay, r1, c1), e1, Vec3::Zero());
+    c.correct(sample(delay, r1, c1), e1);
     const Eigen::VectorXd step = c.net().parameters() - w0.net.parameters();
 
     for (Eigen::Index i = 0; i < step.size(); ++i) {
@@ -149,15 +153,16 @@ TEST(NeuroController, EstimatedSignFollowsSuccessiveChanges) {
   NeuroController c(st);
   c.reset(ctx2(), false);
   ContourEstimate e;
-  // u(0) = (0, 0), u(1) = (1, -1); c(2) - c(1) = (+0.1, +0.1): x follows its input, y opposes it.
-  c.outputCorrection(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e, Vec3(0, 0, 0));
-  c.outputCorrection(sample(1, Vec3(0, 0, 0), Vec3(0, 0, 0)), e, Vec3(1, -1, 0));
+  // u(0) = (0, 0), u(1) = (1, -1) (each sample sees the input of the one before);
+  // c(2) - c(1) = (+0.1, +0.1): x follows its input, y opposes it.
+  c.correct(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e);
+  c.correct(sample(1, Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0)), e);
   EXPECT_EQ(c.jacobianSign(), Vec3(1, 1, 1));  // not yet two changes
-  c.outputCorrection(sample(2, Vec3(0, 0, 0), Vec3(0.1, 0.1, 0)), e, Vec3(1, -1, 0));
+  c.correct(sample(2, Vec3(0, 0, 0), Vec3(0.1, 0.1, 0), Vec3(1, -1, 0)), e);
   EXPECT_EQ(c.jacobianSign().x(), 1.0);
   EXPECT_EQ(c.jacobianSign().y(), -1.0);
   // No input change (u(2) = u(1)): the sign is kept.
-  c.outputCorrection(sample(3, Vec3(0, 0, 0), Vec3(0.3, -0.2, 0)), e, Vec3(1, -1, 0));
+  c.correct(sample(3, Vec3(0, 0, 0), Vec3(0.3, -0.2, 0), Vec3(1, -1, 0)), e);
   EXPECT_EQ(c.jacobianSign().y(), -1.0);
   // A new pass starts again from +1.
   c.reset(ctx2(), true);
@@ -173,7 +178,7 @@ TEST(NeuroController, WeightsBeyondTheBoundStopWithPassAndTime) {
   c.reset(ctx2(), true);
   c.reset(ctx2(), true);
   ContourEstimate e;
-  c.outputCorrection(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e, Vec3::Zero());
+  c.correct(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e);
   SampleState s = sample(532, Vec3(0.1, 0, 0), Vec3(0, 0, 0));
   EXPECT_EQ(unstableText(c, s, e), "unstable: neuro weights exceeded 0.5 in pass 3 at t = 0.532 s");
 }
@@ -184,7 +189,7 @@ TEST(NeuroController, NaNWeightsAndLargeOutputsStop) {
   c.setInitialWeights(denseWeights(st, 2, 0.0));
   c.reset(ctx2(), false);
   ContourEstimate e;
-  c.outputCorrection(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e, Vec3::Zero());
+  c.correct(sample(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), e);
   SampleState bad = sample(7, Vec3(0, 0, 0), Vec3(0, 0, 0));
   bad.err.x() = std::nan("");
   EXPECT_EQ(unstableText(c, bad, e), "unstable: neuro weights became NaN in pass 1 at t = 0.007 s");
@@ -206,8 +211,8 @@ TEST(NeuroController, FrozenFreshNetAddsExactlyZero) {
   e.eps = 0.3;
   e.dir = Vec3(0, 1, 0);
   for (int k = 0; k < 50; ++k) {
-    const Vec3 u = c.outputCorrection(sample(k, Vec3(k, 2.0 * k, 0), Vec3(k - 0.1, 2.0 * k + 0.05, 0)), e,
-                                      Vec3(3, -4, 0));
+    const Vec3 u = c.correct(sample(k, Vec3(k, 2.0 * k, 0), Vec3(k - 0.1, 2.0 * k + 0.05, 0), Vec3(3, -4, 0)), e)
+                       .output;
     ASSERT_EQ(u, Vec3::Zero()) << k;
     ASSERT_FALSE(std::signbit(u.x()) || std::signbit(u.y())) << k;  // +0, so u^H + u^N == u^H for every u^H
   }
