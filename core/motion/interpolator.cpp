@@ -92,84 +92,111 @@ double fillDerivatives(const geo::Curve& c, double u, double v, double a, Vec3& 
 
 }  // namespace
 
-ReferencePath interpolate(const geo::Curve& c, const InterpolatorSettings& st, double T) {
+namespace {
+
+SpeedProfile planProfile(const geo::Curve& c, const InterpolatorSettings& st, double T) {
   if (!(T > 0) || !std::isfinite(T)) throw std::invalid_argument("sampling time must be > 0");
   if (!(st.feed > 0) || !std::isfinite(st.feed)) throw std::invalid_argument("feed must be > 0");
   Breaks b = planPieces(c, st, T);
   std::vector<FeedPiece> pieces(b.vmax.size());
   for (std::size_t i = 0; i < pieces.size(); ++i)
     pieces[i] = FeedPiece{b.s[i + 1] - b.s[i], b.vmax[i], b.stop[i]};
-  SpeedProfile prof(pieces, st.limits);
+  return SpeedProfile(pieces, st.limits);
+}
 
+}  // namespace
+
+KnotStream::KnotStream(const geo::Curve& c, const InterpolatorSettings& st, double T)
+    : c_(&c), st_(st), T_(T), profile_(planProfile(c, st, T)), length_(c.length()) {
+  restart();
+}
+
+void KnotStream::restart() {
+  k_ = 0;
+  u_ = c_->u0();
+  done_ = false;
+  havePrev_ = false;
+  prevS_ = prevKappa_ = maxChord_ = 0;
+}
+
+bool KnotStream::next(Knot& kn) {
+  if (done_) return false;
+  const geo::Curve& c = *c_;
+  const double t = static_cast<double>(k_) * T_;
+  ++k_;
+  double s, v, a;
+  profile_.at(t, s, v, a);
+  auto fill = [&](double ks, double ku, double kv, double ka) {
+    kn.t = t;
+    kn.s = ks;
+    kn.u = ku;
+    kn.kappa = fillDerivatives(c, ku, kv, ka, kn.p, kn.vel, kn.acc);
+  };
+  const double endV = st_.limits.profile == Profile::Constant ? v : 0.0;
+  if (st_.mode == StepMode::ArcLength) {
+    // Knot k at s(kT); the last knot is the end point exactly (its step is shorter).
+    if (t >= profile_.duration() || s >= length_) {
+      fill(length_, c.u1(), endV, 0.0);
+      done_ = true;
+    } else {
+      fill(s, c.paramAt(s), v, a);
+    }
+  } else {
+    // Parametric (Taylor) stepping at the planned speed.
+    if (t >= profile_.duration() || u_ >= c.u1()) {
+      fill(length_, c.u1(), endV, 0.0);
+      done_ = true;
+    } else {
+      const double u = u_;
+      fill(c.lengthAt(u), u, v, a);
+      Vec3 p, d1, d2;
+      c.eval(u, p, d1, d2);
+      double n1 = d1.norm();
+      double ds = v * T_ + 0.5 * a * T_ * T_;
+      if (n1 == 0) {
+        done_ = true;  // a stationary point: the path cannot be followed further
+      } else {
+        double du = ds / n1;
+        if (st_.mode == StepMode::Taylor2) du -= ds * ds * d1.dot(d2) / (2.0 * std::pow(n1, 4));
+        u_ = std::min(c.u1(), u + std::max(du, 0.0));
+      }
+    }
+  }
+  // Chord error of the step to this knot, k ds^2 / 8 with the larger curvature of
+  // its two ends (exact for arcs to O(ds^4); no extra curve evaluations).
+  if (havePrev_) {
+    const double ds = kn.s - prevS_;
+    const double k2 = std::max(kn.kappa, prevKappa_);
+    maxChord_ = std::max(maxChord_, k2 * ds * ds / 8.0);
+  }
+  havePrev_ = true;
+  prevS_ = kn.s;
+  prevKappa_ = kn.kappa;
+  return true;
+}
+
+ReferencePath interpolate(const geo::Curve& c, const InterpolatorSettings& st, double T) {
+  KnotStream stream(c, st, T);
   ReferencePath r;
   r.T = T;
-  r.length = c.length();
-  const double total = prof.duration();
-  const std::size_t est = static_cast<std::size_t>(std::ceil(total / T)) + 2;
+  r.length = stream.length();
+  const std::size_t est = static_cast<std::size_t>(std::min(stream.estimatedSize(), 1e9));
   r.t.reserve(est);
   r.s.reserve(est);
   r.u.reserve(est);
   r.p.reserve(est);
   r.vel.reserve(est);
   r.acc.reserve(est);
-
-  std::vector<double> kappa;  // curvature at each knot, for the chord errors
-  kappa.reserve(est);
-  auto push = [&](double t, double s, double u, double v, double a) {
-    Vec3 p, vel, acc;
-    kappa.push_back(fillDerivatives(c, u, v, a, p, vel, acc));
-    r.t.push_back(t);
-    r.s.push_back(s);
-    r.u.push_back(u);
-    r.p.push_back(p);
-    r.vel.push_back(vel);
-    r.acc.push_back(acc);
-  };
-
-  if (st.mode == StepMode::ArcLength) {
-    // Knot k at s(kT); the last knot is the end point exactly (its step is shorter).
-    for (std::size_t k = 0;; ++k) {
-      double t = static_cast<double>(k) * T;
-      double s, v, a;
-      prof.at(t, s, v, a);
-      bool last = t >= total || s >= r.length;
-      if (last) {
-        push(t, r.length, c.u1(), st.limits.profile == Profile::Constant ? v : 0.0, 0.0);
-        break;
-      }
-      push(t, s, c.paramAt(s), v, a);
-    }
-  } else {
-    // Parametric (Taylor) stepping at the planned speed.
-    double u = c.u0();
-    for (std::size_t k = 0;; ++k) {
-      double t = static_cast<double>(k) * T;
-      double s, v, a;
-      prof.at(t, s, v, a);
-      bool last = t >= total || u >= c.u1();
-      if (last) {
-        push(t, r.length, c.u1(), st.limits.profile == Profile::Constant ? v : 0.0, 0.0);
-        break;
-      }
-      push(t, c.lengthAt(u), u, v, a);
-      Vec3 p, d1, d2;
-      c.eval(u, p, d1, d2);
-      double n1 = d1.norm();
-      double ds = v * T + 0.5 * a * T * T;
-      if (n1 == 0) break;
-      double du = ds / n1;
-      if (st.mode == StepMode::Taylor2) du -= ds * ds * d1.dot(d2) / (2.0 * std::pow(n1, 4));
-      u = std::min(c.u1(), u + std::max(du, 0.0));
-    }
+  Knot kn;
+  while (stream.next(kn)) {
+    r.t.push_back(kn.t);
+    r.s.push_back(kn.s);
+    r.u.push_back(kn.u);
+    r.p.push_back(kn.p);
+    r.vel.push_back(kn.vel);
+    r.acc.push_back(kn.acc);
   }
-
-  // Chord error of each step, k ds^2 / 8 with the larger curvature of its two ends
-  // (exact for arcs to O(ds^4); no extra curve evaluations).
-  for (std::size_t k = 1; k < r.size(); ++k) {
-    double ds = r.s[k] - r.s[k - 1];
-    double k2 = std::max(kappa[k], kappa[k - 1]);
-    r.maxChordError = std::max(r.maxChordError, k2 * ds * ds / 8.0);
-  }
+  r.maxChordError = stream.maxChordError();
   return r;
 }
 
