@@ -1,23 +1,22 @@
-// The simulation loop: interpolator -> per-axis controllers (+ contour controller)
-// -> plants, sample by sample, with the exact (real) contour error of every
-// sample and the compared estimators evaluated on the finished run.
+// The simulation: the stages of core/sim composed into a run. Per pass, sample by
+// sample: reference -> control step (estimate, contour correction, axis
+// controllers, load, plants) -> exact contour error -> metrics (and the trace row);
+// after the last pass the compared models run on the recorded trace.
 #include "sim/simulation.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "control/axis_controller.h"
-#include "control/contour_controller.h"
-#include "estimate/contour_estimator.h"
 #include "gcode/path_import.h"
 #include "geometry/path_json.h"
-#include "motion/interpolator.h"
-#include "plant/axis_plant.h"
-#include "sim/axis_runtime.h"
-#include "sim/disturbance.h"
+#include "sim/batch_estimators.h"
+#include "sim/control_step.h"
+#include "sim/exact_error.h"
+#include "sim/reference_stage.h"
+#include "sim/run_metrics.h"
+#include "sim/trace_recorder.h"
 
 namespace cl {
 
@@ -51,27 +50,16 @@ ErrorStats errorStats(const std::vector<double>& e, const std::vector<char>* cou
   return st;
 }
 
-namespace {
+struct SimWorkspace::Impl {
+  sim::ReferenceStage reference;
+  sim::TraceRecorder recorder;
+  Trace rows;  // the recorded rows when the result carries no trace
+};
 
-motion::InterpolatorSettings interpolatorSettings(const Scenario& s) {
-  motion::InterpolatorSettings st;
-  const ParamValues& f = s.feed;
-  st.feed = f.get("rate_mm_s");
-  st.rapidFeed = f.get("rapid_mm_s");
-  const std::string& prof = f.text("profile");
-  st.limits.profile = prof == "trapezoid" ? motion::Profile::Trapezoid
-                      : prof == "scurve"  ? motion::Profile::SCurve
-                                          : motion::Profile::Constant;
-  st.limits.accel = f.get("accel_mm_s2");
-  st.limits.jerk = f.get("jerk_mm_s3");
-  const std::string& mode = f.text("interpolation");
-  st.mode = mode == "taylor1"   ? motion::StepMode::Taylor1
-            : mode == "taylor2" ? motion::StepMode::Taylor2
-                                : motion::StepMode::ArcLength;
-  st.chordTolerance = f.get("chord_tolerance_mm");
-  st.cornerStopDeg = f.get("corner_stop_deg");
-  return st;
-}
+SimWorkspace::SimWorkspace() : impl_(std::make_unique<Impl>()) {}
+SimWorkspace::~SimWorkspace() = default;
+
+namespace {
 
 std::string unstableMessage(double limit, double t) {
   std::ostringstream m;
@@ -79,23 +67,10 @@ std::string unstableMessage(double limit, double t) {
   return m.str();
 }
 
-void resizeTrace(Trace& tr, std::size_t n, int naxes, std::size_t nModels) {
-  auto res = [n](std::vector<double>& v) { v.assign(n, 0.0); };
-  tr.naxes = naxes;
-  res(tr.t);
-  res(tr.refU);
-  res(tr.epsReal);
-  res(tr.epsRealSigned);
-  res(tr.nearestU);
-  res(tr.epsControl);
-  for (int a = 0; a < 3; ++a) {
-    std::vector<double>* arrays[] = {&tr.ref[a], &tr.refVel[a], &tr.refAcc[a], &tr.pos[a], &tr.meas[a], &tr.err[a], &tr.u[a]};
-    for (auto* v : arrays) {
-      if (a < naxes) res(*v);
-      else v->clear();
-    }
-  }
-  tr.models.resize(nModels);
+void requireAxes(const Scenario& s, const geo::Curve& path) {
+  const int naxes = s.naxes();
+  if (naxes < 2 || naxes > 3) throw InputError({}, "axes: need x and y (and optionally z)");
+  if (path.dim() == 3 && naxes < 3) throw InputError({}, "the path is 3-D but the scenario has no z axis");
 }
 
 }  // namespace
@@ -106,197 +81,85 @@ SimResult simulate(const Scenario& s, const SimOptions& opt) {
 }
 
 SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt) {
+  SimWorkspace ws;
+  return simulate(s, path, opt, ws);
+}
+
+SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt, SimWorkspace& ws) {
+  requireAxes(s, path);
+  SimWorkspace::Impl& w = ws.impl();
   const double T = s.T();
   const int naxes = s.naxes();
-  if (naxes < 2 || naxes > 3) throw InputError({}, "axes: need x and y (and optionally z)");
-  if (path.dim() == 3 && naxes < 3) throw InputError({}, "the path is 3-D but the scenario has no z axis");
-
-  motion::ReferencePath ref;
-  try {
-    ref = motion::interpolate(path, interpolatorSettings(s), T);
-  } catch (const std::invalid_argument& e) {
-    throw InputError({}, std::string("feed: ") + e.what());
-  }
-  const std::size_t nRef = ref.size();
-  const std::size_t nSettle = static_cast<std::size_t>(std::llround(s.sim.get("settle_time_s") / T));
-  const std::size_t N = nRef + nSettle;
-  const double divergence = s.sim.get("divergence_limit_mm");
-
-  std::vector<sim::AxisRuntime> axes;
-  axes.reserve(naxes);
-  for (int a = 0; a < naxes; ++a) axes.emplace_back(s.axes[a], T);
-
-  std::unique_ptr<ContourController> cc = makeContourController(s.contourController);
-  const bool hasCC = s.contourController.type != "none";
-  std::unique_ptr<ContourEstimator> est;
-  if (s.estimator != "none") est = makeEstimator(ModelConfig{s.estimator, s.estimatorParams});
-  const bool runEstimator = est && (!hasCC || cc->needsEstimate());
-
-  sim::Disturbance dist(s, T);
-
-  EstimatorContext ectx;
-  ectx.curve = &path;
-  ectx.T = T;
-  ectx.naxes = naxes;
-  ectx.knots = &ref.p;
-  ectx.knotU = &ref.u;
-  ContourControllerContext cctx{T, naxes, &path, s.baseDir};
-
-  // Samples whose reference is on a rapid move of a G-code path are simulated but
-  // left out of the metrics: contour accuracy is a property of feed moves.
-  std::vector<char> counted;
-  const std::vector<char>* mask = nullptr;
-  if (const auto* seg = path.segments(); seg && !seg->empty()) {
-    counted.assign(N, 1);
-    bool any = false;
-    for (std::size_t k = 0; k < N; ++k) {
-      double u = ref.u[std::min(k, nRef - 1)];
-      std::size_t i = std::min(seg->size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(u))));
-      // At a joint the knot belongs to the piece it is travelling into.
-      if ((*seg)[i].kind == geo::SegmentInfo::Kind::Rapid) {
-        counted[k] = 0;
-        any = true;
-      }
-    }
-    if (any) mask = &counted;
-  }
-
-  SimResult res;
-  Trace& tr = res.trace;
   const int passes = s.iterations();
-  geo::NearestTracker tracker(path);
+  const std::size_t nModels = s.compareEstimators.size();
+
+  // Reference: planned now, knots streamed pass by pass (kept after the first of several).
+  sim::ReferenceStage& ref = w.reference;
+  ref.plan(s, path);
+  ref.setRecording(passes > 1);
+
+  // Budget: refuse a run beyond the limits before anything per sample is allocated.
+  const bool keepRows = opt.recordTrace || nModels > 0;  // the compared models read the rows
+  const double bytesPerSample = (keepRows ? sim::traceBytesPerSample(naxes, nModels) : 0.0) +
+                                (passes > 1 ? static_cast<double>(sizeof(motion::Knot)) : 0.0);
+  const sim::RunEstimate estimate = sim::estimateRun(s, ref, bytesPerSample);
+  sim::checkRunBudget(s, estimate, opt.budget);
+  const std::size_t capacity = static_cast<std::size_t>(estimate.knotSamples + estimate.settleSamples);
+
+  sim::ControlStep control(s, path);
+  sim::ExactErrorStage exact(path);
+  sim::MetricsStage metrics(naxes);
+  sim::TraceRecorder& recorder = w.recorder;
+  SimResult res;
+  Trace& rows = opt.recordTrace ? res.trace : w.rows;
+  const double divergence = s.sim.get("divergence_limit_mm");
+  const double perPass = std::max(1.0, estimate.knotSamples + estimate.settleSamples);
+  double lastT = 0;
 
   for (int pass = 1; pass <= passes; ++pass) {
-    resizeTrace(tr, N, naxes, s.compareEstimators.size());
-    for (int a = 0; a < naxes; ++a) axes[a].reset(ref.p[0][a]);
-    if (est) est->reset(ectx);
-    cc->reset(cctx, pass > 1);
-    dist.reset();
-    tracker.reset();
-    Vec3 prevMeas = ref.p[0];
-    for (int a = naxes; a < 3; ++a) prevMeas[a] = 0;
-    Vec3 lastInput = Vec3::Zero();  // the plant input commanded at the previous sample
-
-    for (std::size_t k = 0; k < N; ++k) {
+    sim::TraceSink* sink = pass == passes ? opt.sink : nullptr;
+    ref.restart();
+    if (keepRows) recorder.begin(rows, naxes, nModels, capacity);
+    metrics.beginPass();
+    exact.reset();
+    sim::RefSample rs;
+    std::size_t k = 0;
+    for (; ref.next(rs); ++k) {
+      if (k == 0) control.reset(rs.knot->p, pass);
       if ((k & 4095) == 0) {
         if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
         if (opt.progress)
-          opt.progress((static_cast<double>(pass - 1) + static_cast<double>(k) / static_cast<double>(N)) /
-                       passes);
+          opt.progress((static_cast<double>(pass - 1) + std::min(1.0, static_cast<double>(k) / perPass)) / passes);
       }
-      const std::size_t kr = std::min(k, nRef - 1);
-      const bool settling = k >= nRef;
-      SampleState st;
-      st.k = static_cast<int>(k);
-      st.t = static_cast<double>(k) * T;
-      st.naxes = naxes;
-      st.ref = ref.p[kr];
-      st.refVel = settling ? Vec3::Zero() : ref.vel[kr];
-      st.refAcc = settling ? Vec3::Zero() : ref.acc[kr];
-      st.refU = ref.u[kr];
-      Vec3 truePos = Vec3::Zero();
-      for (int a = 0; a < naxes; ++a) {
-        truePos[a] = axes[a].position();
-        st.pos[a] = axes[a].measured();
+      const sim::StepResult r = control.step(k, *rs.knot, rs.settling);
+      const sim::ExactError ee = exact(r.truePos);
+      double err[3] = {0, 0, 0};
+      for (int a = 0; a < naxes; ++a) err[a] = r.state.ref[a] - r.truePos[a];
+      metrics.add(sim::MetricSample{rs.counted, ee.distance, err, r.applied.data()});
+      if (keepRows || sink) {
+        const sim::TraceRow row{r.state.t,  r.state.refU, &r.state, r.truePos.data(), r.applied.data(),
+                                ee.distance, ee.signedEps, ee.u,     r.epsControl,    rs.counted};
+        if (keepRows) recorder.add(row);
+        if (sink) sink->row(row);
       }
-      st.vel = k > 0 ? Vec3((st.pos - prevMeas) / T) : Vec3::Zero();
-      st.err = st.ref - st.pos;
-      st.lastInput = lastInput;
-      prevMeas = st.pos;
-
-      ContourEstimate ce;
-      if (runEstimator) ce = est->update(st);
-      // Both corrections from one call, before the axis controllers run.
-      ContourCorrection corr;
-      if (hasCC) corr = cc->correct(st, ce);
-      Vec3 u = Vec3::Zero();
       for (int a = 0; a < naxes; ++a)
-        u[a] = axes[a].control(AxisControlInput{st.err[a] + corr.error[a], st.refVel[a], st.refAcc[a]});
-      if (hasCC) u += corr.output;
-      lastInput = u;
-
-      // The real contour error: exact distance from the true tool position to the path.
-      geo::Nearest nr = tracker(truePos);
-      Vec3 tq = path.tangent(nr.u);
-      Vec3 toPath = nr.point - truePos;
-      double side = toPath.x() * -tq.y() + toPath.y() * tq.x();  // (Q - P) . left normal
-      double epsSigned = side < 0 ? -nr.distance : nr.distance;
-
-      tr.t[k] = st.t;
-      tr.refU[k] = st.refU;
-      tr.epsReal[k] = nr.distance;
-      tr.epsRealSigned[k] = epsSigned;
-      tr.nearestU[k] = nr.u;
-      tr.epsControl[k] = ce.eps;
-
-      Vec3 d = dist.force(st);
-      for (int a = 0; a < naxes; ++a) {
-        double applied = axes[a].step(u[a], d[a]);
-        double e = st.ref[a] - truePos[a];
-        tr.ref[a][k] = st.ref[a];
-        tr.refVel[a][k] = st.refVel[a];
-        tr.refAcc[a][k] = st.refAcc[a];
-        tr.pos[a][k] = truePos[a];
-        tr.meas[a][k] = st.pos[a];
-        tr.err[a][k] = e;
-        tr.u[a][k] = applied;
-        if (!(std::fabs(e) <= divergence)) throw UnstableError(unstableMessage(divergence, st.t));
-      }
+        if (!(std::fabs(err[a]) <= divergence)) throw UnstableError(unstableMessage(divergence, r.state.t));
+      lastT = r.state.t;
     }
-    PassMetrics pm;
-    pm.pass = pass;
-    pm.contour = errorStats(tr.epsReal, mask);
-    res.metrics.iterations.push_back(pm);
-    cc->endPass(pass);
+    metrics.endPass(pass, res.metrics);
+    control.endPass(pass);
   }
   if (opt.progress) opt.progress(1.0);
 
-  // Compared models, evaluated on the finished run in one call each.
-  TraceView view;
-  view.n = tr.size();
-  view.naxes = naxes;
-  view.T = T;
-  view.t = tr.t.data();
-  view.refU = tr.refU.data();
-  for (int a = 0; a < naxes; ++a) {
-    view.ref[a] = tr.ref[a].data();
-    view.refVel[a] = tr.refVel[a].data();
-    view.refAcc[a] = tr.refAcc[a].data();
-    view.pos[a] = tr.meas[a].data();
-  }
   Metrics& m = res.metrics;
-  for (std::size_t i = 0; i < s.compareEstimators.size(); ++i) {
-    const std::string& name = s.compareEstimators[i];
-    const ModelDesc* d = findModel(estimatorDescs(), name);
-    ParamValues pv = (name == s.estimator) ? s.estimatorParams : defaultValues(*d);
-    auto e = makeEstimator(ModelConfig{name, pv});
-    e->reset(ectx);
-    tr.models[i].name = name;
-    e->runBatch(view, tr.models[i].eps);
-    Metrics::EstimatorScore sc;
-    sc.name = name;
-    for (std::size_t k = 0; k < tr.size(); ++k) {
-      if (mask && !counted[k]) continue;
-      double diff = tr.models[i].eps[k] - tr.epsRealSigned[k];
-      sc.peakDiff = std::max(sc.peakDiff, std::fabs(diff));
-      sc.iseDiff += diff * diff;
-    }
-    m.estimators.push_back(sc);
+  if (nModels > 0) {
+    sim::BatchInput in{recorder.view(T), &rows.epsRealSigned, recorder.counted(), control.estimatorContext()};
+    sim::runBatchEstimators(s, in, rows.models, m.estimators);
   }
-
-  m.samples = tr.size();
-  m.contour = errorStats(tr.epsReal, mask);
-  m.feedSamples = mask ? static_cast<std::size_t>(std::count(counted.begin(), counted.end(), 1)) : tr.size();
-  for (int a = 0; a < naxes; ++a) {
-    m.tracking[a] = errorStats(tr.err[a], mask);
-    ErrorStats ue = errorStats(tr.u[a]);
-    m.effortRms[a] = ue.rms;
-    m.effortPeak[a] = ue.peak;
-  }
-  m.pathLength = ref.length;
-  m.duration = tr.t.empty() ? 0 : tr.t.back();
-  m.maxChordError = ref.maxChordError;
-  if (!opt.recordTrace) res.trace = Trace{};
+  metrics.finish(m);
+  m.pathLength = ref.pathLength();
+  m.duration = lastT;
+  m.maxChordError = ref.maxChordError();
   return res;
 }
 

@@ -9,9 +9,14 @@
 #include <vector>
 
 #include "geometry/curve.h"
+#include "sim/run_budget.h"
 #include "sim/scenario.h"
 
 namespace cl {
+
+namespace sim {
+class TraceSink;
+}
 
 // One row per sample of the last pass (structure of arrays).
 struct Trace {
@@ -72,6 +77,29 @@ struct SimOptions {
   // Progress in [0, 1] over all passes; called from the simulating thread.
   std::function<void(double)> progress;
   bool recordTrace = true;  // false: metrics only (studies)
+  // Size limits checked before anything per sample is allocated (sim/run_budget.h);
+  // a run beyond them throws RunBudgetError naming the key and the estimate.
+  sim::RunBudget budget;
+  // Receives every row of the last pass while the run goes (sim/trace_recorder.h),
+  // e.g. to write trace.csv without keeping the trace. Null: none.
+  sim::TraceSink* sink = nullptr;
+};
+
+// Buffers kept between runs by a caller that runs many (an optimiser, the GUI's
+// live tuning, a study worker): a run into a workspace reuses their capacity
+// instead of allocating again. Runs without a trace and without compared models
+// store nothing per sample at all.
+class SimWorkspace {
+ public:
+  SimWorkspace();
+  ~SimWorkspace();
+  SimWorkspace(const SimWorkspace&) = delete;
+  SimWorkspace& operator=(const SimWorkspace&) = delete;
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
 };
 
 // The path the scenario describes (file names resolved against scenario.baseDir).
@@ -79,11 +107,18 @@ struct SimOptions {
 // file; without, they name the keys only.
 std::unique_ptr<geo::Curve> buildScenarioPath(const Scenario& s, const JsonNode* located = nullptr);
 
-// Runs the scenario. Throws InputError for bad settings, UnstableError when the
-// run diverges, Cancelled when cancelled.
+// Runs the scenario: a composition of the stages in core/sim -- the reference
+// (reference_stage.h), the axis runtimes and the per-sample control step
+// (control_step.h), the exact contour error (exact_error.h), trace recording
+// (trace_recorder.h), metrics (run_metrics.h) and the compared models
+// (batch_estimators.h). Throws InputError for bad settings (RunBudgetError for a
+// run beyond opt.budget), UnstableError when the run diverges, Cancelled when
+// cancelled.
 SimResult simulate(const Scenario& s, const SimOptions& opt = {});
 // Same, with a path already built (the GUI and studies reuse one path).
 SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt = {});
+// Same, reusing the buffers of `ws` (one workspace per thread).
+SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& opt, SimWorkspace& ws);
 
 // Peak, mean, RMS and ISE of e over the samples where `counted` is nonzero (all
 // samples when null).
