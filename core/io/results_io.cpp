@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -10,19 +10,18 @@ namespace cl::io {
 
 namespace {
 
+// Numbers go through std::to_chars / std::from_chars, never printf/strtod: those
+// follow the C locale, which Qt sets from the environment (a German desktop would
+// write "0,0037").
 double round10(double v) {
   if (!std::isfinite(v) || v == 0) return v;
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return std::strtod(buf, nullptr);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  double out = v;
+  std::from_chars(buf, r.ptr, out);
+  return out;
 }
 
-// Appends v with up to 10 significant digits (shortest form), fast.
-void putNum(std::string& out, double v) {
-  char buf[40];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
-}
 
 Json statsJson(const ErrorStats& e) {
   return Json{{"peak_mm", round10(e.peak)},
@@ -33,40 +32,164 @@ Json statsJson(const ErrorStats& e) {
 
 }  // namespace
 
+// The digits come from the shortest round-trip form (std::to_chars without a
+// precision, several times faster than with one) and are rounded to 10. That
+// equals rounding the exact binary value unless the shortest form has 11 digits
+// ending in 5 (a tie in decimal that may not be one in binary): then the exact
+// conversion decides. With 12 or more shortest digits no 10-digit rounding
+// boundary (11 digits) can lie between the value and its shortest form, which is
+// the shortest of all round-tripping strings; with 10 or fewer the form is its own
+// 10-digit rounding. (All this for normal doubles; the rest take the exact path.)
+void appendNumber(std::string& out, double v) {
+  char buf[48];
+  // Subnormal and near-subnormal values carry fewer bits than the argument needs.
+  if (!(std::fabs(v) >= 1e-290) || !std::isfinite(v)) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+    out.append(buf, r.ptr);
+    return;
+  }
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  // buf holds [-]d[.ddd]e(+|-)XX
+  const char* p = buf;
+  const bool neg = *p == '-';
+  if (neg) ++p;
+  char d[24];
+  int n = 0;
+  for (; p < r.ptr && *p != 'e'; ++p)
+    if (*p != '.') d[n++] = *p;
+  int e = 0;
+  {
+    const char* q = p + 1;
+    const bool eneg = *q == '-';
+    ++q;
+    for (; q < r.ptr; ++q) e = e * 10 + (*q - '0');
+    if (eneg) e = -e;
+  }
+  if (n > 10) {
+    if (n == 11 && d[10] == '5') {
+      const auto x = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+      out.append(buf, x.ptr);
+      return;
+    }
+    const bool up = d[10] >= '5';
+    n = 10;
+    if (up) {
+      int i = 9;
+      while (i >= 0 && d[i] == '9') d[i--] = '0';
+      if (i >= 0) {
+        ++d[i];
+      } else {  // 9.999999999x -> 10
+        d[0] = '1';
+        for (int j = 1; j < 10; ++j) d[j] = '0';
+        ++e;
+      }
+    }
+  }
+  while (n > 1 && d[n - 1] == '0') --n;
+  char o[48];
+  int m = 0;
+  if (neg) o[m++] = '-';
+  if (e < -4 || e >= 10) {  // %g: scientific, exponent of at least two digits
+    o[m++] = d[0];
+    if (n > 1) {
+      o[m++] = '.';
+      for (int i = 1; i < n; ++i) o[m++] = d[i];
+    }
+    o[m++] = 'e';
+    o[m++] = e < 0 ? '-' : '+';
+    const int ae = e < 0 ? -e : e;
+    if (ae >= 100) o[m++] = static_cast<char>('0' + ae / 100);
+    o[m++] = static_cast<char>('0' + (ae / 10) % 10);
+    o[m++] = static_cast<char>('0' + ae % 10);
+  } else if (e >= 0) {
+    for (int i = 0; i <= e; ++i) o[m++] = i < n ? d[i] : '0';
+    if (n > e + 1) {
+      o[m++] = '.';
+      for (int i = e + 1; i < n; ++i) o[m++] = d[i];
+    }
+  } else {
+    o[m++] = '0';
+    o[m++] = '.';
+    for (int i = 0; i < -e - 1; ++i) o[m++] = '0';
+    for (int i = 0; i < n; ++i) o[m++] = d[i];
+  }
+  out.append(o, static_cast<std::size_t>(m));
+}
+
+namespace {
+
+const char* const kTraceHeader = "t,xr,yr,zr,x,y,z,ex,ey,ez,ux,uy,uz,eps_real,eps_real_signed";
+
+// One row without the model columns and the newline; axes beyond naxes are 0.
+void appendRow(std::string& buf, int naxes, double t, const double* ref, const double* pos, const double* err,
+               const double* u, double epsReal, double epsSigned) {
+  appendNumber(buf, t);
+  for (const double* v : {ref, pos, err, u})
+    for (int a = 0; a < 3; ++a) {
+      buf += ',';
+      if (a < naxes) appendNumber(buf, v[a]);
+      else buf += '0';
+    }
+  buf += ',';
+  appendNumber(buf, epsReal);
+  buf += ',';
+  appendNumber(buf, epsSigned);
+}
+
+constexpr std::size_t kFlushBytes = 1 << 16;
+
+}  // namespace
+
 void writeTraceCsv(std::ostream& os, const Trace& tr) {
-  std::string line = "t,xr,yr,zr,x,y,z,ex,ey,ez,ux,uy,uz,eps_real,eps_real_signed";
+  std::string line = kTraceHeader;
   for (const auto& m : tr.models) line += ",eps_" + m.name;
   line += '\n';
   os << line;
   const std::size_t n = tr.size();
   std::string buf;
-  buf.reserve(1 << 16);
+  buf.reserve(kFlushBytes + 1024);
   for (std::size_t k = 0; k < n; ++k) {
-    putNum(buf, tr.t[k]);
-    auto col = [&](const std::vector<double>* v, int a) {
-      buf += ',';
-      if (a < tr.naxes) putNum(buf, v[a][k]);
-      else buf += '0';
-    };
-    for (int a = 0; a < 3; ++a) col(tr.ref, a);
-    for (int a = 0; a < 3; ++a) col(tr.pos, a);
-    for (int a = 0; a < 3; ++a) col(tr.err, a);
-    for (int a = 0; a < 3; ++a) col(tr.u, a);
-    buf += ',';
-    putNum(buf, tr.epsReal[k]);
-    buf += ',';
-    putNum(buf, tr.epsRealSigned[k]);
+    double ref[3], pos[3], err[3], u[3];
+    for (int a = 0; a < tr.naxes; ++a) {
+      ref[a] = tr.ref[a][k];
+      pos[a] = tr.pos[a][k];
+      err[a] = tr.err[a][k];
+      u[a] = tr.u[a][k];
+    }
+    appendRow(buf, tr.naxes, tr.t[k], ref, pos, err, u, tr.epsReal[k], tr.epsRealSigned[k]);
     for (const auto& m : tr.models) {
       buf += ',';
-      putNum(buf, m.eps[k]);
+      appendNumber(buf, m.eps[k]);
     }
     buf += '\n';
-    if (buf.size() > 60000) {
+    if (buf.size() > kFlushBytes) {
       os << buf;
       buf.clear();
     }
   }
   os << buf;
+}
+
+TraceCsvWriter::TraceCsvWriter(std::ostream& os, int naxes) : os_(os), naxes_(naxes) {
+  os_ << kTraceHeader << '\n';
+  buf_.reserve(kFlushBytes + 1024);
+}
+
+void TraceCsvWriter::row(const sim::TraceRow& r) {
+  const SampleState& st = *r.state;
+  double err[3];
+  for (int a = 0; a < naxes_; ++a) err[a] = st.ref[a] - r.truePos[a];  // as the recorded trace
+  appendRow(buf_, naxes_, r.t, st.ref.data(), r.truePos, err, r.applied, r.epsReal, r.epsRealSigned);
+  buf_ += '\n';
+  if (buf_.size() > kFlushBytes) {
+    os_ << buf_;
+    buf_.clear();
+  }
+}
+
+void TraceCsvWriter::finish() {
+  os_ << buf_;
+  buf_.clear();
 }
 
 Json metricsJson(const Scenario& s, const Metrics& m) {
@@ -127,10 +250,10 @@ const Json* metricAt(const Json& metrics, const std::string& dotted) {
 }
 
 namespace {
-std::string fmt(double v) {
+std::string fmt(double v) {  // as %.4g, locale-proof
   char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 4);
+  return std::string(b, r.ptr);
 }
 }  // namespace
 

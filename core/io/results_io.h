@@ -6,12 +6,31 @@
 #include <string>
 
 #include "sim/simulation.h"
+#include "sim/trace_recorder.h"
 #include "util/json_doc.h"
 
 namespace cl::io {
 
+// Appends v exactly as printf("%.10g") writes it in the C locale (10
+// significant digits, trailing zeros dropped), whatever the process locale, fast.
+void appendNumber(std::string& out, double v);
+
 // Header: t,xr,yr,zr,x,y,z,ex,ey,ez,ux,uy,uz,eps_real,eps_real_signed,eps_<model>...
 void writeTraceCsv(std::ostream& os, const Trace& tr);
+
+// The same file written row by row while the run goes (SimOptions::sink), for
+// runs without compared models (their columns exist only after the run).
+class TraceCsvWriter final : public sim::TraceSink {
+ public:
+  TraceCsvWriter(std::ostream& os, int naxes);  // writes the header
+  void row(const sim::TraceRow& r) override;
+  void finish();  // writes the rows still buffered
+
+ private:
+  std::ostream& os_;
+  int naxes_;
+  std::string buf_;
+};
 
 // metrics.json: {"samples", "contour_error": {...}, "estimators": {...},
 // "iterations": [...], "tracking_error": {...}, "effort": {...}, "path": {...},
