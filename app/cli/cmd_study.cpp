@@ -1,19 +1,22 @@
-// contourlab-cli study STUDY.json --out DIR [--threads N] [--quiet]
+// contourlab-cli study STUDY.json --out DIR [--threads N] [--quiet] [--max-samples N]
 // Runs the matrix of a study (core/study) and writes DIR/study.csv and DIR/study.md.
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include "commands.h"
+#include "sim/run_budget.h"
 #include "study/study.h"
 #include "util/error.h"
 
 namespace cl::cli {
 
 int cmdStudy(const Args& args) {
-  ParsedArgs pa = parseArgs(args, {{"--out", true}, {"--threads", true}, {"--quiet", false}});
+  ParsedArgs pa =
+      parseArgs(args, {{"--out", true}, {"--threads", true}, {"--quiet", false}, {"--max-samples", true}});
   if (pa.positional.size() != 1)
-    return fail("usage: contourlab-cli study STUDY.json --out DIR [--threads N] [--quiet]");
+    return fail("usage: contourlab-cli study STUDY.json --out DIR [--threads N] [--quiet] [--max-samples N]");
   if (!pa.has("--out")) return fail("study: --out DIR is required");
   study::RunOptions opt;
   if (pa.has("--threads")) {
@@ -23,8 +26,20 @@ int cmdStudy(const Args& args) {
     if (t.empty() || *end || n < 1 || n > 1024) return fail("study: --threads needs a number from 1 to 1024");
     opt.threads = static_cast<int>(n);
   }
+  if (pa.has("--max-samples")) {
+    const auto limit = sim::parseSampleLimit(pa.value("--max-samples"));
+    if (!limit) return fail("study: --max-samples needs a number >= 1 (e.g. 1e9)");
+    opt.maxSamples = *limit;
+  }
   study::StudySpec spec = study::readStudyFile(pa.positional[0]);
-  std::vector<study::CaseResult> results = study::runStudy(spec, opt);
+  std::vector<study::CaseResult> results;
+  try {
+    results = study::runStudy(spec, opt);
+  } catch (const sim::RunBudgetError& e) {
+    throw InputError({spec.file, 1, 1}, "a case of the study: " + e.message());
+  } catch (const std::bad_alloc&) {
+    throw InputError({spec.file, 1, 1}, "the study needs more memory than this machine can give (try --threads 1)");
+  }
   const std::string csv = study::studyCsv(spec, results), md = study::studyMarkdown(spec, results);
   writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
     std::ofstream c(dir / "study.csv");

@@ -86,6 +86,7 @@ struct RunOptions {
   int threads = 0;  // overrides spec.threads when > 0
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(std::size_t done, std::size_t total)> progress;  // from worker threads
+  double maxSamples = 1e8;  // per run (sim/run_budget.h); a case beyond it stops the study
 };
 
 // Runs every case (each on its own thread of a pool); results in case order, so

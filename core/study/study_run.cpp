@@ -26,11 +26,12 @@ std::string metricKeyFor(const StudySpec& spec, const StudyCase& c, const std::s
 
 namespace {
 
-CaseResult runCase(const StudySpec& spec, const StudyCase& c, const std::atomic<bool>* cancel) {
+CaseResult runCase(const StudySpec& spec, const StudyCase& c, const RunOptions& ro) {
   CaseResult r;
   SimOptions opt;
   opt.recordTrace = false;
-  opt.cancel = cancel;
+  opt.cancel = ro.cancel;
+  opt.budget.maxSamples = ro.maxSamples;
   try {
     SimResult sr = simulate(c.scenario, *spec.paths[c.path].curve, opt);
     Json m = io::metricsJson(c.scenario, sr.metrics);
@@ -65,7 +66,7 @@ std::vector<CaseResult> runStudy(const StudySpec& spec, const RunOptions& opt) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n) return;
       try {
-        results[i] = runCase(spec, spec.cases[i], opt.cancel);
+        results[i] = runCase(spec, spec.cases[i], opt);
       } catch (...) {
         // Bad settings that only the engine detects, or Cancelled: stop everyone.
         std::lock_guard<std::mutex> lock(errMutex);
