@@ -40,14 +40,14 @@ Json statsJson(const ErrorStats& e) {
 // boundary (11 digits) can lie between the value and its shortest form, which is
 // the shortest of all round-tripping strings; with 10 or fewer the form is its own
 // 10-digit rounding. (All this for normal doubles; the rest take the exact path.)
-void appendNumber(std::string& out, double v) {
+namespace {
+
+// Writes the number at o (at most 32 characters); returns the end.
+char* putNumber(char* o, double v) {
   char buf[48];
   // Subnormal and near-subnormal values carry fewer bits than the argument needs.
-  if (!(std::fabs(v) >= 1e-290) || !std::isfinite(v)) {
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-    out.append(buf, r.ptr);
-    return;
-  }
+  if (!(std::fabs(v) >= 1e-290) || !std::isfinite(v))
+    return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
   // buf holds [-]d[.ddd]e(+|-)XX
   const char* p = buf;
@@ -66,11 +66,7 @@ void appendNumber(std::string& out, double v) {
     if (eneg) e = -e;
   }
   if (n > 10) {
-    if (n == 11 && d[10] == '5') {
-      const auto x = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-      out.append(buf, x.ptr);
-      return;
-    }
+    if (n == 11 && d[10] == '5') return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
     const bool up = d[10] >= '5';
     n = 10;
     if (up) {
@@ -86,7 +82,6 @@ void appendNumber(std::string& out, double v) {
     }
   }
   while (n > 1 && d[n - 1] == '0') --n;
-  char o[48];
   int m = 0;
   if (neg) o[m++] = '-';
   if (e < -4 || e >= 10) {  // %g: scientific, exponent of at least two digits
@@ -113,7 +108,14 @@ void appendNumber(std::string& out, double v) {
     for (int i = 0; i < -e - 1; ++i) o[m++] = '0';
     for (int i = 0; i < n; ++i) o[m++] = d[i];
   }
-  out.append(o, static_cast<std::size_t>(m));
+  return o + m;
+}
+
+}  // namespace
+
+void appendNumber(std::string& out, double v) {
+  char buf[40];
+  out.append(buf, putNumber(buf, v));
 }
 
 namespace {
@@ -121,19 +123,22 @@ namespace {
 const char* const kTraceHeader = "t,xr,yr,zr,x,y,z,ex,ey,ez,ux,uy,uz,eps_real,eps_real_signed";
 
 // One row without the model columns and the newline; axes beyond naxes are 0.
+// Written into a local buffer and appended once (a row is at most 15 x 33 bytes).
 void appendRow(std::string& buf, int naxes, double t, const double* ref, const double* pos, const double* err,
                const double* u, double epsReal, double epsSigned) {
-  appendNumber(buf, t);
+  char row[15 * 33 + 8];
+  char* p = putNumber(row, t);
   for (const double* v : {ref, pos, err, u})
     for (int a = 0; a < 3; ++a) {
-      buf += ',';
-      if (a < naxes) appendNumber(buf, v[a]);
-      else buf += '0';
+      *p++ = ',';
+      if (a < naxes) p = putNumber(p, v[a]);
+      else *p++ = '0';
     }
-  buf += ',';
-  appendNumber(buf, epsReal);
-  buf += ',';
-  appendNumber(buf, epsSigned);
+  *p++ = ',';
+  p = putNumber(p, epsReal);
+  *p++ = ',';
+  p = putNumber(p, epsSigned);
+  buf.append(row, p);
 }
 
 constexpr std::size_t kFlushBytes = 1 << 16;
