@@ -6,6 +6,7 @@
 #   util <- plant, cutting
 #   geometry <- motion, estimate <- control
 #   everything <- io, sim
+#   io, sim <- capture
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -16,7 +17,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control sim io)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control sim io capture)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()
