@@ -18,6 +18,7 @@ void usage(std::ostream& os) {
         "  gcode FILE --segments|--summary  read a G-code program\n"
         "  cutting identify|fit|forces   end-milling force model (seed 003)\n"
         "  docs scenario                 print the scenario key reference (Markdown)\n"
+        "  analyse|identify|export ...   recorded captures, plant fits, LinuxCNC gains (docs/captures.md)\n"
         "  --help, --version\n"
         "Bad input exits with code 2 and one line 'error: FILE:LINE:COL: ...'.\n";
 }
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     if (cmd == "gcode") return cmdGcode(args);
     if (cmd == "cutting") return cmdCutting(args);
     if (cmd == "docs") return cmdDocs(args);
+    if (cmd == "analyse" || cmd == "identify" || cmd == "export") return cmdCapture(cmd, args);
     return fail("unknown command '" + cmd + "' (try --help)");
   } catch (const cl::InputError& e) {
     return fail(e.formatted());
