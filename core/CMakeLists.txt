@@ -7,6 +7,7 @@
 #   geometry <- motion, estimate <- control
 #   geometry <- analysis (circle fit, ballbar figures)
 #   everything above <- sim <- io <- study
+#   io, sim <- capture (recorded runs: reader, analyse, identify)
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -17,7 +18,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study capture)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()
