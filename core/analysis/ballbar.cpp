@@ -1,0 +1,482 @@
+#include "analysis/ballbar.h"
+
+#include "util/format.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+namespace cl::analysis {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double sgn(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+std::string upper(const std::string& s) {
+  std::string u = s;
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+// The smooth model of dr (docs/ballbar.md, "Diagnosis"): column j of sample
+// (c, s) = (cos theta, sin theta) in direction d (+1 ccw, -1 cw).
+enum Col {
+  kRadius,      // 1
+  kSquareness,  // sin 2theta, does not reverse
+  kScale,       // cos 2theta, does not reverse
+  kBacklashP,   // d/2 sgn(sin) cos: the first axis trails by b/2 against its motion
+  kBacklashQ,   // -d/2 sgn(cos) sin
+  kLateralP,    // d/2 |cos|
+  kLateralQ,    // d/2 |sin|
+  kServo,       // d sin 2theta, reverses with the direction (two directions only)
+  kCentre0,     // cos, sin per direction (set-up offset of the centre)
+};
+
+// One sample as the model sees it: position, direction cosines about the nominal
+// centre, angle, and the angles travelled since the last reversal of each axis.
+struct Sample {
+  double x, y, c, s, a, phiP, phiQ;
+};
+
+struct Model {
+  int ncols = 0;
+  bool servo = false;
+  int ndir = 1;
+  double Lp = 0, Lq = 0;  // cyclic periods (0: no cyclic columns), the last 2 + 2 columns
+  int cycCol = 0;
+  void finish() {
+    cycCol = kServo + (servo ? 1 : 0) + 2 * ndir;
+    ncols = cycCol + (Lp > 0 ? 2 : 0) + (Lq > 0 ? 2 : 0);
+  }
+  // Backlash gaps of the previous fit (mm, 0 = an instant step). After a reversal
+  // the drive must travel the gap b before the table follows: while the drive has
+  // gone R (1 - cos phi) < b since the reversal (phi the angle travelled since), the
+  // table stands, and the step of b is spread over those first degrees.
+  double bP = 0, bQ = 0, R = 1;
+  double stepFraction(double phi, double b) const {
+    if (!(b > 0)) return 1.0;
+    return std::min(1.0, R * (1 - std::cos(phi)) / b);
+  }
+  // phiP, phiQ: angle travelled since the last reversal of the first / second axis.
+  void fill(const Sample& m, int d, int run, double* row) const {
+    const double c = m.c, s = m.s;
+    row[kRadius] = 1.0;
+    row[kSquareness] = 2 * c * s;
+    row[kScale] = c * c - s * s;
+    row[kBacklashP] = d * sgn(s) * c * (stepFraction(m.phiP, bP) - 0.5);
+    row[kBacklashQ] = -d * sgn(c) * s * (stepFraction(m.phiQ, bQ) - 0.5);
+    row[kLateralP] = 0.5 * d * std::fabs(c);
+    row[kLateralQ] = 0.5 * d * std::fabs(s);
+    int j = kServo;
+    if (servo) row[j++] = 2 * d * c * s;
+    for (int r = 0; r < ndir; ++r) {
+      row[j++] = r == run ? c : 0.0;
+      row[j++] = r == run ? s : 0.0;
+    }
+    if (Lp > 0) {
+      const double ph = 2 * kPi * m.x / Lp;
+      row[j++] = c * std::sin(ph);
+      row[j++] = c * std::cos(ph);
+    }
+    if (Lq > 0) {
+      const double ph = 2 * kPi * m.y / Lq;
+      row[j++] = s * std::sin(ph);
+      row[j++] = s * std::cos(ph);
+    }
+  }
+};
+
+// Cyclic error along one axis: dr = A sin(2 pi x / L + phase) w(theta), w = cos
+// (first axis) or sin (second). The residual is binned along x; the period with the
+// largest explained sum of squares wins (scan on a log grid, then golden section).
+struct CyclicFit {
+  double amplitude = 0, period = 0, alpha = 0, beta = 0;
+};
+
+class CyclicBins {
+ public:
+  CyclicBins(double lo, double hi, int nb) : lo_(lo), w_((hi - lo) / nb), W_(nb, 0.0), Z_(nb, 0.0) {
+    if (!(w_ > 0)) w_ = 1;
+  }
+  void add(double x, double weight, double res) {
+    int b = static_cast<int>((x - lo_) / w_);
+    b = std::clamp(b, 0, static_cast<int>(W_.size()) - 1);
+    W_[b] += weight * weight;
+    Z_[b] += weight * res;
+  }
+  double binWidth() const { return w_; }
+  // Least-squares amplitude for one period; returns the explained sum of squares.
+  double fit(double L, double& alpha, double& beta) const {
+    const double om = 2 * kPi / L;
+    const std::complex<double> step = std::polar(1.0, om * w_);
+    std::complex<double> z = std::polar(1.0, om * (lo_ + 0.5 * w_));
+    double ss = 0, sc = 0, cc = 0, zs = 0, zc = 0;
+    for (std::size_t b = 0; b < W_.size(); ++b) {
+      const double S = z.imag(), C = z.real();
+      ss += W_[b] * S * S;
+      sc += W_[b] * S * C;
+      cc += W_[b] * C * C;
+      zs += Z_[b] * S;
+      zc += Z_[b] * C;
+      z *= step;
+      if ((b & 255) == 255) z /= std::abs(z);
+    }
+    const double det = ss * cc - sc * sc;
+    if (!(det > 1e-300)) {
+      alpha = beta = 0;
+      return 0;
+    }
+    alpha = (cc * zs - sc * zc) / det;
+    beta = (ss * zc - sc * zs) / det;
+    return alpha * zs + beta * zc;
+  }
+
+ private:
+  double lo_, w_;
+  std::vector<double> W_, Z_;
+};
+
+CyclicFit bestPeriod(const CyclicBins& bins, double Lmin, double Lmax) {
+  CyclicFit best;
+  if (!(Lmax > Lmin)) return best;
+  const int nScan = 400;
+  const double ratio = std::pow(Lmax / Lmin, 1.0 / (nScan - 1));
+  double bestE = -1, a, b;
+  int bestI = 0;
+  for (int i = 0; i < nScan; ++i) {
+    const double L = Lmin * std::pow(ratio, i);
+    const double e = bins.fit(L, a, b);
+    if (e > bestE) {
+      bestE = e;
+      bestI = i;
+    }
+  }
+  // Golden section between the neighbours of the best grid period.
+  double lo = Lmin * std::pow(ratio, std::max(0, bestI - 1)), hi = Lmin * std::pow(ratio, std::min(nScan - 1, bestI + 1));
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = bins.fit(x1, a, b), f2 = bins.fit(x2, a, b);
+  for (int it = 0; it < 40; ++it) {
+    if (f1 > f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - g * (hi - lo);
+      f1 = bins.fit(x1, a, b);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + g * (hi - lo);
+      f2 = bins.fit(x2, a, b);
+    }
+  }
+  best.period = 0.5 * (lo + hi);
+  bins.fit(best.period, best.alpha, best.beta);
+  best.amplitude = std::hypot(best.alpha, best.beta);
+  return best;
+}
+
+}  // namespace
+
+const Diagnosis* BallbarReport::find(const std::string& key) const {
+  for (const Diagnosis& d : diagnostics)
+    if (d.key == key) return &d;
+  return nullptr;
+}
+
+std::vector<const Diagnosis*> BallbarReport::ranked() const {
+  std::vector<const Diagnosis*> out;
+  for (const Diagnosis& d : diagnostics) out.push_back(&d);
+  std::stable_sort(out.begin(), out.end(), [](const Diagnosis* a, const Diagnosis* b) { return a->pvUm > b->pvUm; });
+  return out;
+}
+
+double sweptAngleDeg(const Circle2& c, const double* p, const double* q, std::size_t n) {
+  if (n == 0) return 0;
+  double swept = 0, prev = std::atan2(q[0] - c.cy, p[0] - c.cx);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double a = std::atan2(q[i] - c.cy, p[i] - c.cx);
+    double d = a - prev;
+    if (d > kPi) d -= 2 * kPi;
+    if (d < -kPi) d += 2 * kPi;
+    swept += d;
+    prev = a;
+  }
+  return std::fabs(swept) * 180 / kPi;
+}
+
+BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRunInput>& runs,
+                             const BallbarSettings& st) {
+  if (!(nominal.r > 0)) throw std::invalid_argument("ballbar: the nominal radius must be > 0");
+  if (runs.empty() || runs.size() > 2) throw std::invalid_argument("ballbar: needs one or two directions");
+  BallbarReport rep;
+  rep.nominal = nominal;
+  const double R = nominal.r;
+  std::size_t total = 0;
+  for (const BallbarRunInput& r : runs) {
+    if (r.n < 8) throw std::invalid_argument("ballbar: a direction has fewer than 8 samples");
+    total += r.n;
+  }
+
+  // Figures of each direction (ISO 230-4 G, F about the nominal circle, MZC).
+  for (const BallbarRunInput& r : runs) {
+    BallbarRunFigures f;
+    f.direction = r.direction;
+    f.data = ballbar(nominal, r.p, r.q, r.n);
+    f.minZone = minZoneCircle(r.p, r.q, r.n, f.data.fig.lsq.cx, f.data.fig.lsq.cy);
+    f.coverageDeg = sweptAngleDeg(nominal, r.p, r.q, r.n);
+    rep.runs.push_back(std::move(f));
+  }
+
+  // Both directions: G(b) about their common least-squares circle, H at equal angle.
+  {
+    std::vector<double> P, Q;
+    P.reserve(total);
+    Q.reserve(total);
+    for (const BallbarRunInput& r : runs) {
+      P.insert(P.end(), r.p, r.p + r.n);
+      Q.insert(Q.end(), r.q, r.q + r.n);
+    }
+    auto c = fitCircle(P.data(), Q.data(), total);
+    rep.lsqBoth = c ? *c : nominal;
+    double lo = INFINITY, hi = -INFINITY;
+    constexpr int kBins = 3600;  // 0.1 degree
+    std::vector<double> sum[2], cnt[2];
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+      sum[ri].assign(kBins, 0.0);
+      cnt[ri].assign(kBins, 0.0);
+      const BallbarRunInput& r = runs[ri];
+      for (std::size_t i = 0; i < r.n; ++i) {
+        const double dp = r.p[i] - rep.lsqBoth.cx, dq = r.q[i] - rep.lsqBoth.cy;
+        const double rad = std::hypot(dp, dq);
+        lo = std::min(lo, rad);
+        hi = std::max(hi, rad);
+        double a = std::atan2(dq, dp);
+        if (a < 0) a += 2 * kPi;
+        const int b = std::min(kBins - 1, static_cast<int>(a / (2 * kPi) * kBins));
+        sum[ri][b] += rad;
+        cnt[ri][b] += 1;
+      }
+    }
+    rep.Gb = hi - lo;
+    if (runs.size() == 2)
+      for (int b = 0; b < kBins; ++b)
+        if (cnt[0][b] > 0 && cnt[1][b] > 0)
+          rep.H = std::max(rep.H, std::fabs(sum[0][b] / cnt[0][b] - sum[1][b] / cnt[1][b]));
+  }
+
+  // Diagnosis: least squares of dr (about the nominal circle) on the smooth model.
+  Model m;
+  m.ndir = static_cast<int>(runs.size());
+  m.servo = runs.size() == 2 && runs[0].direction != runs[1].direction;
+  double pLo = INFINITY, pHi = -INFINITY, qLo = INFINITY, qHi = -INFINITY;
+  for (const BallbarRunInput& r : runs)
+    for (std::size_t i = 0; i < r.n; ++i) {
+      pLo = std::min(pLo, r.p[i]);
+      pHi = std::max(pHi, r.p[i]);
+      qLo = std::min(qLo, r.q[i]);
+      qHi = std::max(qHi, r.q[i]);
+    }
+  std::vector<std::vector<double>> res(runs.size());
+  std::vector<std::vector<Sample>> smp(runs.size());
+  for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+    const BallbarRunInput& r = runs[ri];
+    res[ri].resize(r.n);
+    smp[ri].resize(r.n);
+    for (std::size_t i = 0; i < r.n; ++i) {
+      Sample& q = smp[ri][i];
+      const double dp = r.p[i] - nominal.cx, dq = r.q[i] - nominal.cy;
+      const double rad = std::hypot(dp, dq);
+      q.x = r.p[i];
+      q.y = r.q[i];
+      q.c = dp / rad;
+      q.s = dq / rad;
+      q.a = std::atan2(dq, dp);
+      if (q.a < 0) q.a += 2 * kPi;
+      // Travelled since angle 0 (mod pi: the first axis reverses at 0 and 180 deg) and
+      // since 90 deg (the second axis, at 90 and 270 deg).
+      const double t0 = r.direction > 0 ? q.a : 2 * kPi - q.a;
+      const double t90 = r.direction > 0 ? q.a - kPi / 2 : 2 * kPi + kPi / 2 - q.a;
+      q.phiP = std::fmod(t0, kPi);
+      q.phiQ = std::fmod(t90 + 2 * kPi, kPi);
+    }
+  }
+  double row[24];
+  // Fits dr on the model's columns; leaves the residuals in res.
+  auto fit = [&](const Model& md) {
+    const int K = md.ncols;
+    Eigen::MatrixXd AtA = Eigen::MatrixXd::Zero(K, K);
+    Eigen::VectorXd Atb = Eigen::VectorXd::Zero(K);
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+      const BallbarRunInput& r = runs[ri];
+      const std::vector<double>& dev = rep.runs[ri].data.deviation;
+      for (std::size_t i = 0; i < r.n; ++i) {
+        md.fill(smp[ri][i], r.direction, static_cast<int>(ri), row);
+        Eigen::Map<const Eigen::VectorXd> v(row, K);
+        AtA.selfadjointView<Eigen::Lower>().rankUpdate(v);
+        Atb += v * dev[i];
+      }
+    }
+    AtA = AtA.selfadjointView<Eigen::Lower>();
+    const Eigen::VectorXd coef = AtA.ldlt().solve(Atb);
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+      const BallbarRunInput& r = runs[ri];
+      const std::vector<double>& dev = rep.runs[ri].data.deviation;
+      for (std::size_t i = 0; i < r.n; ++i) {
+        md.fill(smp[ri][i], r.direction, static_cast<int>(ri), row);
+        res[ri][i] = dev[i] - Eigen::Map<const Eigen::VectorXd>(row, K).dot(coef);
+      }
+    }
+    return coef;
+  };
+  m.R = R;
+  m.finish();
+  {
+    // Twice: the spread of the backlash steps depends on the gaps found.
+    Eigen::VectorXd c0 = fit(m);
+    for (int it = 0; it < 2; ++it) {
+      m.bP = c0[kBacklashP];
+      m.bQ = c0[kBacklashQ];
+      c0 = fit(m);
+    }
+    m.bP = c0[kBacklashP];
+    m.bQ = c0[kBacklashQ];
+  }
+
+  // Cyclic error: the period of each axis from what the smooth model leaves (the
+  // first axis, then the second on what the first leaves), then one joint fit.
+  const int nb = 2048;
+  const double Lmax = st.maxCyclicPeriodMm > 0 ? st.maxCyclicPeriodMm : R / 4;
+  auto scan = [&](bool first, double lo, double hi) {
+    CyclicBins bins(lo, hi, nb);
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+      const BallbarRunInput& r = runs[ri];
+      for (std::size_t i = 0; i < r.n; ++i) {
+        const Sample& q = smp[ri][i];
+        bins.add(first ? q.x : q.y, first ? q.c : q.s, res[ri][i]);
+      }
+    }
+    return bestPeriod(bins, std::max(st.minCyclicPeriodMm, 8 * bins.binWidth()), Lmax);
+  };
+  const CyclicFit scanP = scan(true, pLo, pHi);
+  if (scanP.period > 0)
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+      const BallbarRunInput& r = runs[ri];
+      for (std::size_t i = 0; i < r.n; ++i) {
+        const Sample& q = smp[ri][i];
+        const double ph = 2 * kPi * q.x / scanP.period;
+        res[ri][i] -= q.c * (scanP.alpha * std::sin(ph) + scanP.beta * std::cos(ph));
+      }
+    }
+  const CyclicFit scanQ = scan(false, qLo, qHi);
+  m.Lp = scanP.period;
+  m.Lq = scanQ.period;
+  m.finish();
+  const Eigen::VectorXd coef = fit(m);
+  CyclicFit cycP, cycQ;
+  {
+    int j = m.cycCol;
+    if (m.Lp > 0) {
+      cycP.period = m.Lp;
+      cycP.amplitude = std::hypot(coef[j], coef[j + 1]);
+      j += 2;
+    }
+    if (m.Lq > 0) {
+      cycQ.period = m.Lq;
+      cycQ.amplitude = std::hypot(coef[j], coef[j + 1]);
+    }
+  }
+
+  // Reversal spikes: the peak of what is left after each reversal.
+  const double feedRad = st.feed > 0 ? st.feed * 0.2 / R : 0;  // 0.2 s of travel, rad
+  const double window = st.spikeWindowDeg > 0 ? st.spikeWindowDeg * kPi / 180 : std::max(2 * kPi / 180, feedRad);
+  double spikeSum[2] = {0, 0};
+  int spikeCount[2] = {0, 0};
+  double sq = 0, rlo = INFINITY, rhi = -INFINITY;
+  for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+    const BallbarRunInput& r = runs[ri];
+    // First axis reverses at 0 and 180 deg, the second at 90 and 270.
+    double peak[4] = {0, 0, 0, 0};
+    bool seen[4] = {false, false, false, false};
+    for (std::size_t i = 0; i < r.n; ++i) {
+      const double e = res[ri][i];
+      sq += e * e;
+      rlo = std::min(rlo, e);
+      rhi = std::max(rhi, e);
+      const double a = smp[ri][i].a;
+      for (int k = 0; k < 4; ++k) {
+        // Angle travelled since reversal k (k * 90 deg), in the direction of travel.
+        double since = r.direction > 0 ? a - k * kPi / 2 : k * kPi / 2 - a;
+        if (since < 0) since += 2 * kPi;
+        if (since <= window) {
+          seen[k] = true;
+          peak[k] = std::max(peak[k], std::fabs(e));
+        }
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+      if (seen[k]) {
+        spikeSum[k % 2] += peak[k];
+        ++spikeCount[k % 2];
+      }
+  }
+  const double resRms = std::sqrt(sq / static_cast<double>(total));
+
+  // Values, each in its own unit, and what it adds to G(b).
+  const double Gb = rep.Gb;
+  auto add = [&](std::string key, std::string label, double value, std::string unit, double pvMm) {
+    Diagnosis d;
+    d.key = std::move(key);
+    d.label = std::move(label);
+    d.value = value;
+    d.unit = std::move(unit);
+    d.pvUm = pvMm * 1000;
+    d.shareOfG = Gb > 0 ? pvMm / Gb : 0;
+    rep.diagnostics.push_back(std::move(d));
+  };
+  const std::string& A = st.axes[0];
+  const std::string& B = st.axes[1];
+  const std::string UA = upper(A), UB = upper(B);
+  add("backlash_" + A + "_um", "Backlash " + UA, coef[kBacklashP] * 1000, "um", std::fabs(coef[kBacklashP]));
+  add("backlash_" + B + "_um", "Backlash " + UB, coef[kBacklashQ] * 1000, "um", std::fabs(coef[kBacklashQ]));
+  const double spA = spikeCount[0] ? spikeSum[0] / spikeCount[0] : 0;
+  const double spB = spikeCount[1] ? spikeSum[1] / spikeCount[1] : 0;
+  add("reversal_spike_" + A + "_um", "Reversal spike " + UA, spA * 1000, "um", spA);
+  add("reversal_spike_" + B + "_um", "Reversal spike " + UB, spB * 1000, "um", spB);
+  add("lateral_play_" + A + "_um", "Lateral play " + UA, coef[kLateralP] * 1000, "um", 0.5 * std::fabs(coef[kLateralP]));
+  add("lateral_play_" + B + "_um", "Lateral play " + UB, coef[kLateralQ] * 1000, "um", 0.5 * std::fabs(coef[kLateralQ]));
+  add("cyclic_" + A + "_um", "Cyclic error " + UA, cycP.amplitude * 1000, "um", 2 * cycP.amplitude);
+  add("cyclic_" + A + "_period_mm", "Cyclic period " + UA, cycP.period, "mm", 0);
+  add("cyclic_" + B + "_um", "Cyclic error " + UB, cycQ.amplitude * 1000, "um", 2 * cycQ.amplitude);
+  add("cyclic_" + B + "_period_mm", "Cyclic period " + UB, cycQ.period, "mm", 0);
+  const double servoA = m.servo ? coef[kServo] : 0;
+  add("servo_mismatch_ms", "Servo mismatch (" + UA + " lags " + UB + ")",
+      st.feed > 0 ? 2 * servoA / st.feed * 1000 : 0, "ms", 2 * std::fabs(servoA));
+  add("squareness_um_per_m", "Squareness " + UA + UB, 2 * coef[kSquareness] / R * 1e6, "um/m",
+      2 * std::fabs(coef[kSquareness]));
+  add("scale_mismatch_ppm", "Scale mismatch " + UA + " - " + UB, 2 * coef[kScale] / R * 1e6, "ppm",
+      2 * std::fabs(coef[kScale]));
+  add("radius_error_um", "Radius error", coef[kRadius] * 1000, "um", 0);  // does not enter G
+  rep.diagnostics.back().pvUm = 0;
+
+  rep.fit.residualRmsUm = resRms * 1000;
+  rep.fit.residualPvUm = (rhi - rlo) * 1000;
+  // The model explains dr when what is left is small against G(b) (and above the
+  // floor of a clean run, 0.05 um rms).
+  if (resRms > 0.15 * Gb && resRms > 5e-5) {
+    rep.fit.poor = true;
+    rep.fit.note = "the model leaves " + formatSignificant(resRms * 1000, 3) + " um rms of " +
+                   formatSignificant(Gb * 1000, 3) +
+                   " um G(b) unexplained: dr is not made of the diagnosed errors, the numbers are not reliable";
+  }
+  return rep;
+}
+
+}  // namespace cl::analysis
