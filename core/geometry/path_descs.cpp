@@ -75,6 +75,24 @@ std::vector<PathType> makeTable() {
        angleKey("end_deg", "End angle", 90, "Angle of the end point from +X (different from start_deg)."),
        ParamDesc::boolean("ccw", "Counter-clockwise", true, "Direction of travel seen from +Z.")},
       {"center", "radius", "start_deg", "end_deg"});
+  add("circular_test", "Circular test",
+      "Ballbar test (docs/ballbar.md): the circle once per direction, each with lead-in and lead-out arcs of "
+      "`lead_deg` so that 360 deg of data are at full feed. Run as one path, the directions follow each other "
+      "(the joint is a reversal); `contourlab-cli ballbar` runs each direction on its own and analyses both.",
+      {pointKey("center", "Center", "Centre of the circle."), radiusKey("radius", "Radius", 50),
+       [] {
+         ParamDesc d = ParamDesc::text("directions", "Directions", "",
+                                       "Array of \"ccw\" and \"cw\", in run order (default [\"ccw\", \"cw\"]).")
+                           .arr();
+         d.defText = "[\"ccw\", \"cw\"]";
+         return d;
+       }(),
+       ParamDesc::real("lead_deg", "Lead arc", "deg", 10, 0, 360, "Arc run before and after the 360 deg of data."),
+       angleKey("start_deg", "Start angle", 0, "Angle where the data arc starts, from the plane's first axis."),
+       ParamDesc::choice("plane", "Plane", {"XY", "YZ", "ZX"}, "XY",
+                         "Test plane; angles run from its first axis towards its second (YZ and ZX need a z "
+                         "axis).")},
+      {"center", "radius"});
   add("parabola", "Parabola",
       "y = a (x - h)^2 + k for x from `x_from` to `x_to` (seed 002 eq 5: a = 1/15, h = 15, k = -15); u = x "
       "when x_from < x_to, u = -x otherwise, so u grows along travel.",

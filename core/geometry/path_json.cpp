@@ -119,6 +119,43 @@ std::unique_ptr<Curve> build(const JsonNode& node, const std::string& type, cons
     }
     return makeArc(s);
   }
+  if (type == "circular_test") {
+    // One arc per direction; each ends where the next starts (start +- lead).
+    ArcSpec s;
+    s.center = r.point("center");
+    s.radius = r.real("radius");
+    const double lead = r.real("lead_deg") * kDeg, start = r.real("start_deg") * kDeg;
+    const std::string plane = r.has("plane") ? r.at("plane").string() : "XY";
+    if (plane == "YZ") {
+      s.e1 = Vec3::UnitY();
+      s.e2 = Vec3::UnitZ();
+    } else if (plane == "ZX") {
+      s.e1 = Vec3::UnitZ();
+      s.e2 = Vec3::UnitX();
+    } else if (plane != "XY") { r.at("plane").fail(node.name() + ".plane must be \"XY\", \"YZ\" or \"ZX\"");
+    }
+    std::vector<double> signs = {1.0, -1.0};
+    if (r.has("directions")) {
+      JsonNode dirs = r.at("directions");
+      if (!dirs.isArray() || dirs.size() == 0 || dirs.size() > 2)
+        dirs.fail(node.name() + ".directions must be [\"ccw\"], [\"cw\"] or both");
+      signs.clear();
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        const std::string d = dirs.at(i).string();
+        if (d != "ccw" && d != "cw") dirs.at(i).fail(dirs.at(i).name() + " = \"" + d + "\" is not \"ccw\" or \"cw\"");
+        signs.push_back(d == "ccw" ? 1.0 : -1.0);
+      }
+      if (signs.size() == 2 && signs[0] == signs[1]) dirs.at(1).fail(node.name() + ".directions lists a direction twice");
+    }
+    std::vector<std::unique_ptr<Curve>> pieces;
+    for (double sign : signs) {
+      s.start = start - sign * lead;
+      s.sweep = sign * (2 * kPi + 2 * lead);
+      pieces.push_back(makeArc(s));
+    }
+    if (pieces.size() == 1) return std::move(pieces.front());
+    return makeComposite(std::move(pieces), {}, 1e-9 * (1 + s.radius));
+  }
   if (type == "parabola") {
     double a = r.real("a"), h = r.real("h"), k = r.real("k"), x0 = r.real("x_from"), x1 = r.real("x_to");
     if (x0 == x1) r.at("x_to").fail(node.name() + ".x_to equals x_from: the parabola needs an x range");

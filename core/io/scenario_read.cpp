@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <set>
 
+#include "analysis/machine_errors.h"
+
 #include "control/axis_controller.h"
 #include "control/contour_controller.h"
 #include "cutting/cutting_disturbance.h"
@@ -47,7 +49,7 @@ LoadedScenario readScenario(const JsonDoc& doc) {
   JsonNode root = doc.root();
   root.requireObject();
   std::vector<std::string_view> allowed = {"name", "description", "path", "feed", "axes", "contour",
-                                           "compare_estimators", "disturbance", "paper"};
+                                           "compare_estimators", "disturbance", "paper", "machine"};
   for (const auto& p : simulationDesc().params) allowed.push_back(p.key);
   root.allowOnly(allowed);
 
@@ -122,6 +124,8 @@ LoadedScenario readScenario(const JsonDoc& doc) {
   } else {
     s.disturbance = defaultValues(disturbanceDesc());
   }
+
+  if (root.has("machine")) s.machine = analysis::readMachineErrors(root.at("machine"));
 
   if (root.has("paper")) {
     JsonNode p = root.at("paper");

@@ -71,6 +71,7 @@ OJson scenarioOJson(const Scenario& s) {
   OJson d = paramsJson(s.disturbance, disturbanceDesc(), nullptr);
   if (!s.cutting.is_null()) d["cutting"] = OJson::parse(s.cutting.dump());
   j["disturbance"] = d;
+  if (s.machine.any()) j["machine"] = OJson::parse(analysis::machineErrorsJson(s.machine).dump());
   if (!s.paper.is_null()) j["paper"] = OJson::parse(s.paper.dump());
   return j;
 }
@@ -150,6 +151,8 @@ std::string scenarioReferenceMarkdown() {
         "controller uses, and the contour controller |\n"
         "| `compare_estimators` | array of estimator names evaluated on the same run (columns `eps_<name>`) |\n"
         "| `disturbance` | see *Disturbance* |\n"
+        "| `machine` | `{squareness_um_per_m, scale_ppm: {x, y, z}, cyclic_um: {..}, cyclic_period_mm: {..}}`, see "
+        "*Machine geometry* |\n"
         "| `paper` | `{source, note, values}`: the paper's numbers; `values` maps dotted metrics.json paths "
         "(e.g. `contour_error.peak_mm`, `estimators.tangent.peak_diff_mm`, `iterations.10.ise_mm2`) to the "
         "published value, printed beside ours |\n\n";
@@ -169,6 +172,8 @@ std::string scenarioReferenceMarkdown() {
   os << "### `disturbance.cutting` — " << cuttingDisturbanceDesc().label << "\n\n"
      << cuttingDisturbanceDesc().doc << " (see docs/cutting.md). Give either `kt_n_per_mm2` and `kr`, or `model`.\n\n";
   table(os, cuttingDisturbanceDesc());
+  os << "## Machine geometry (`machine`)\n\n" << analysis::machineErrorsDesc().doc << "\n\n";
+  table(os, analysis::machineErrorsDesc());
   return os.str();
 }
 

@@ -25,6 +25,10 @@ const ModelDesc& imperfectionsDesc() {
                         "Standard deviation of Gaussian noise on every measured position."),
         ParamDesc::integer("noise_seed", "Noise seed", 1, 0, 4294967295.0,
                            "Seed of the noise sequence; the same seed gives the same run."),
+        ParamDesc::choice("feedback", "Feedback", {"table", "motor"}, "table",
+                          "Where the position loop closes: table (linear scale; backlash shows as a lost-motion "
+                          "spike at reversals) or motor (rotary encoder on the drive; the table trails the drive "
+                          "by the backlash gap after each reversal)."),
     };
     return m;
   }();
@@ -38,7 +42,8 @@ ImperfectPlant::ImperfectPlant(std::unique_ptr<AxisPlant> drive, const ParamValu
   resolution_ = v.get("resolution_mm");
   noise_ = v.get("noise_mm");
   seed_ = static_cast<std::uint64_t>(v.get("noise_seed"));
-  measures_ = resolution_ > 0 || noise_ > 0;
+  motorFeedback_ = v.text("feedback") == "motor";
+  measures_ = resolution_ > 0 || noise_ > 0 || (motorFeedback_ && backlash_ > 0);
   reset(drive_->position());
 }
 
@@ -104,7 +109,7 @@ double ImperfectPlant::velocity() const {
 }
 
 void ImperfectPlant::measure() {
-  double y = position();
+  double y = motorFeedback_ ? drive_->position() : position();
   if (noise_ > 0) y += noise_ * gaussian();
   if (resolution_ > 0) y = resolution_ * std::round(y / resolution_);
   measured_ = y;

@@ -11,7 +11,10 @@
 // (drive velocity changes sign) is resolved on the cubic through both ends'
 // positions and velocities, so the taken-up gap does not depend on T.
 //
-// Measurement: y = q(x_t + n) with n ~ N(0, noise_mm^2) drawn once per sample from
+// Feedback "table" (default) measures x_t; "motor" measures the drive x_d, so the
+// loop positions the drive and the table trails it by b/2 against the motion.
+//
+// Measurement: y = q(x + n) with x = x_t or x_d with n ~ N(0, noise_mm^2) drawn once per sample from
 // a seeded generator (reset() restarts the sequence, so every run with the same seed
 // sees the same noise) and q rounding to the nearest multiple of resolution_mm (the
 // noise acts before the encoder, so every reading is a whole count).
@@ -27,7 +30,7 @@
 
 namespace cl {
 
-// family "imperfections": backlash_mm, resolution_mm, noise_mm, noise_seed.
+// family "imperfections": backlash_mm, resolution_mm, noise_mm, noise_seed, feedback.
 const ModelDesc& imperfectionsDesc();
 
 class ImperfectPlant final : public AxisPlant {
@@ -60,6 +63,7 @@ class ImperfectPlant final : public AxisPlant {
   double backlash_ = 0.0, resolution_ = 0.0, noise_ = 0.0;
   std::uint64_t seed_ = 0;
   bool measures_ = false;
+  bool motorFeedback_ = false;  // the encoder reads the drive, not the table
 
   double table_ = 0.0;
   bool engaged_ = false;  // the drive pushed the table during the last period

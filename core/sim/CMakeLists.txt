@@ -1,3 +1,3 @@
 contourlab_area(cl_sim
   SOURCES scenario.cpp simulation.cpp axis_runtime.cpp disturbance.cpp
-  DEPS cl_motion cl_plant cl_control cl_estimate cl_gcode cl_cutting cl_geometry cl_util)
+  DEPS cl_analysis cl_motion cl_plant cl_control cl_estimate cl_gcode cl_cutting cl_geometry cl_util)

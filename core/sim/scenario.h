@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/machine_errors.h"
 #include "util/param.h"
 #include "util/json_doc.h"
 
@@ -32,6 +33,7 @@ struct Scenario {
   std::vector<std::string> compareEstimators;
   ParamValues disturbance;  // disturbanceDesc(): cutting force of seed 001 eqs 3-5
   Json cutting;             // disturbance.cutting (end-mill model, issue 5), null if none
+  analysis::MachineErrors machine;  // "machine": geometric errors after the loop (docs/ballbar.md)
   // The paper's numbers, printed beside ours: {"source": "...", "note": "...",
   // "values": {"contour_error.peak_mm": 0.0037, ...}} with keys that are dotted
   // paths into metrics.json. Null if none.

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/machine_errors.h"
 #include "control/axis_controller.h"
 #include "control/contour_controller.h"
 #include "estimate/contour_estimator.h"
@@ -242,6 +243,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
         if (!(std::fabs(e) <= divergence)) throw UnstableError(unstableMessage(divergence, st.t));
       }
     }
+    analysis::applyMachineErrors(s.machine, path, tr);  // stage: table -> actual tool position
     PassMetrics pm;
     pm.pass = pass;
     pm.contour = errorStats(tr.epsReal, mask);
