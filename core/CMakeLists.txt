@@ -7,6 +7,7 @@
 #   geometry <- motion, estimate <- control
 #   geometry <- analysis (circle fit, ballbar figures)
 #   everything above <- sim <- io <- study
+#   io, sim <- cl_ballbar (core/analysis: circular-test runs)
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -29,3 +30,5 @@ foreach(area ${CONTOURLAB_AREAS})
     target_link_libraries(contourlab_core INTERFACE cl_${area})
   endif()
 endforeach()
+# core/analysis also builds the circular-test runs (cl_ballbar, above sim and io).
+target_link_libraries(contourlab_core INTERFACE cl_ballbar)

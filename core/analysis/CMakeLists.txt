@@ -1,7 +1,14 @@
 # Analysis of finished runs (issue 11.5, issue 14): circle fit, ISO 230-4 ballbar
 # figures, minimum-zone circle, the two-direction diagnosis and the geometric
-# machine errors of ground-truth runs (a stage of the simulation). Below sim (needs
-# only geometry), so that the GUI, the CLI and reports can use them without Qt.
+# machine errors of ground-truth runs. Below sim (needs only geometry), so that the
+# simulation can apply the machine errors as a stage and the GUI, the CLI and
+# reports can use the figures without Qt.
 contourlab_area(cl_analysis
   SOURCES circle_fit.cpp min_zone.cpp ballbar.cpp machine_errors.cpp
   DEPS cl_geometry cl_util)
+
+# Circular tests as runs (path type circular_test): per-direction arc runs through
+# simulate() and their analysis, ballbar.json. Above io; not a dependency of sim.
+contourlab_area(cl_ballbar
+  SOURCES circular_test.cpp
+  DEPS cl_analysis cl_io cl_sim)
