@@ -42,6 +42,7 @@ enum Col {
 // centre, angle, and the angles travelled since the last reversal of each axis.
 struct Sample {
   double x, y, c, s, a, phiP, phiQ;
+  double sp, cp, sq, cq;  // sin, cos of 2 pi x / L_p and 2 pi y / L_q (once the periods are known)
 };
 
 struct Model {
@@ -59,8 +60,15 @@ struct Model {
   // gone R (1 - cos phi) < b since the reversal (phi the angle travelled since), the
   // table stands, and the step of b is spread over those first degrees.
   double bP = 0, bQ = 0, R = 1;
-  double stepFraction(double phi, double b) const {
-    if (!(b > 0)) return 1.0;
+  double phiP0 = 0, phiQ0 = 0;  // angle the drive needs to cross each gap
+  void setGaps(double p, double q) {
+    bP = p;
+    bQ = q;
+    phiP0 = bP > 0 ? std::acos(std::max(-1.0, 1 - bP / R)) : 0;
+    phiQ0 = bQ > 0 ? std::acos(std::max(-1.0, 1 - bQ / R)) : 0;
+  }
+  double stepFraction(double phi, double b, double phi0) const {
+    if (!(b > 0) || phi >= phi0) return 1.0;
     return std::min(1.0, R * (1 - std::cos(phi)) / b);
   }
   // phiP, phiQ: angle travelled since the last reversal of the first / second axis.
@@ -69,8 +77,8 @@ struct Model {
     row[kRadius] = 1.0;
     row[kSquareness] = 2 * c * s;
     row[kScale] = c * c - s * s;
-    row[kBacklashP] = d * sgn(s) * c * (stepFraction(m.phiP, bP) - 0.5);
-    row[kBacklashQ] = -d * sgn(c) * s * (stepFraction(m.phiQ, bQ) - 0.5);
+    row[kBacklashP] = d * sgn(s) * c * (stepFraction(m.phiP, bP, phiP0) - 0.5);
+    row[kBacklashQ] = -d * sgn(c) * s * (stepFraction(m.phiQ, bQ, phiQ0) - 0.5);
     row[kLateralP] = 0.5 * d * std::fabs(c);
     row[kLateralQ] = 0.5 * d * std::fabs(s);
     int j = kServo;
@@ -80,14 +88,12 @@ struct Model {
       row[j++] = r == run ? s : 0.0;
     }
     if (Lp > 0) {
-      const double ph = 2 * kPi * m.x / Lp;
-      row[j++] = c * std::sin(ph);
-      row[j++] = c * std::cos(ph);
+      row[j++] = c * m.sp;
+      row[j++] = c * m.cp;
     }
     if (Lq > 0) {
-      const double ph = 2 * kPi * m.y / Lq;
-      row[j++] = s * std::sin(ph);
-      row[j++] = s * std::cos(ph);
+      row[j++] = s * m.sq;
+      row[j++] = s * m.cq;
     }
   }
 };
@@ -145,7 +151,7 @@ class CyclicBins {
 CyclicFit bestPeriod(const CyclicBins& bins, double Lmin, double Lmax) {
   CyclicFit best;
   if (!(Lmax > Lmin)) return best;
-  const int nScan = 400;
+  const int nScan = 200;
   const double ratio = std::pow(Lmax / Lmin, 1.0 / (nScan - 1));
   double bestE = -1, a, b;
   int bestI = 0;
@@ -310,23 +316,29 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   }
   double row[24];
   // Fits dr on the model's columns; leaves the residuals in res.
-  auto fit = [&](const Model& md) {
+  auto fit = [&](const Model& md, bool residuals) {
     const int K = md.ncols;
-    Eigen::MatrixXd AtA = Eigen::MatrixXd::Zero(K, K);
-    Eigen::VectorXd Atb = Eigen::VectorXd::Zero(K);
+    double ata[24][24] = {}, atb[24] = {};
     for (std::size_t ri = 0; ri < runs.size(); ++ri) {
       const BallbarRunInput& r = runs[ri];
       const std::vector<double>& dev = rep.runs[ri].data.deviation;
       for (std::size_t i = 0; i < r.n; ++i) {
         md.fill(smp[ri][i], r.direction, static_cast<int>(ri), row);
-        Eigen::Map<const Eigen::VectorXd> v(row, K);
-        AtA.selfadjointView<Eigen::Lower>().rankUpdate(v);
-        Atb += v * dev[i];
+        for (int a = 0; a < K; ++a) {
+          const double ra = row[a];
+          for (int b = 0; b <= a; ++b) ata[a][b] += ra * row[b];
+          atb[a] += ra * dev[i];
+        }
       }
     }
-    AtA = AtA.selfadjointView<Eigen::Lower>();
+    Eigen::MatrixXd AtA(K, K);
+    Eigen::VectorXd Atb(K);
+    for (int a = 0; a < K; ++a) {
+      Atb[a] = atb[a];
+      for (int b = 0; b <= a; ++b) AtA(a, b) = AtA(b, a) = ata[a][b];
+    }
     const Eigen::VectorXd coef = AtA.ldlt().solve(Atb);
-    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+    for (std::size_t ri = 0; residuals && ri < runs.size(); ++ri) {
       const BallbarRunInput& r = runs[ri];
       const std::vector<double>& dev = rep.runs[ri].data.deviation;
       for (std::size_t i = 0; i < r.n; ++i) {
@@ -339,15 +351,12 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   m.R = R;
   m.finish();
   {
-    // Twice: the spread of the backlash steps depends on the gaps found.
-    Eigen::VectorXd c0 = fit(m);
-    for (int it = 0; it < 2; ++it) {
-      m.bP = c0[kBacklashP];
-      m.bQ = c0[kBacklashQ];
-      c0 = fit(m);
-    }
-    m.bP = c0[kBacklashP];
-    m.bQ = c0[kBacklashQ];
+    // Again with the backlash steps spread by the gaps found (the final fit below
+    // spreads them by the gaps of this one).
+    Eigen::VectorXd c0 = fit(m, false);
+    m.setGaps(c0[kBacklashP], c0[kBacklashQ]);
+    c0 = fit(m, true);
+    m.setGaps(c0[kBacklashP], c0[kBacklashQ]);
   }
 
   // Cyclic error: the period of each axis from what the smooth model leaves (the
@@ -378,8 +387,19 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   const CyclicFit scanQ = scan(false, qLo, qHi);
   m.Lp = scanP.period;
   m.Lq = scanQ.period;
+  for (auto& run : smp)
+    for (Sample& q : run) {
+      if (m.Lp > 0) {
+        q.sp = std::sin(2 * kPi * q.x / m.Lp);
+        q.cp = std::cos(2 * kPi * q.x / m.Lp);
+      }
+      if (m.Lq > 0) {
+        q.sq = std::sin(2 * kPi * q.y / m.Lq);
+        q.cq = std::cos(2 * kPi * q.y / m.Lq);
+      }
+    }
   m.finish();
-  const Eigen::VectorXd coef = fit(m);
+  const Eigen::VectorXd coef = fit(m, true);
   CyclicFit cycP, cycQ;
   {
     int j = m.cycCol;

@@ -26,8 +26,10 @@ struct Chebyshev {
 
 // Exact discrete Chebyshev fit of r by a + dx cos(phi) + dy sin(phi) (single-point
 // exchange). `ref` holds 4 indices sorted by angle; it is updated in place.
-Chebyshev exchange(const std::vector<double>& r, const std::vector<double>& phi, const std::vector<double>& cs,
-                   const std::vector<double>& sn, std::size_t ref[4], int& steps) {
+Chebyshev exchange(const std::vector<double>& r, const std::vector<double>& cs, const std::vector<double>& sn,
+                   std::size_t ref[4], int& steps) {
+  // Angles only of the points the exchange looks at.
+  auto phi = [&](std::size_t i) { return std::atan2(sn[i], cs[i]); };
   const std::size_t n = r.size();
   Chebyshev c;
   for (int it = 0; it < 200; ++it) {
@@ -66,7 +68,7 @@ Chebyshev exchange(const std::vector<double>& r, const std::vector<double>& phi,
     int j = 3;
     for (int q = 0; q < 4; ++q) {
       const int nq = (q + 1) % 4;
-      if (ccwFrom(phi[ref[q]], phi[k]) < ccwFrom(phi[ref[q]], phi[ref[nq]])) {
+      if (ccwFrom(phi(ref[q]), phi(k)) < ccwFrom(phi(ref[q]), phi(ref[nq]))) {
         j = q;
         break;
       }
@@ -85,7 +87,7 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
   MinZoneCircle out;
   if (n < 4) return out;
   double cx = cx0, cy = cy0;
-  std::vector<double> r(n), phi(n), cs(n), sn(n);
+  std::vector<double> r(n), cs(n), sn(n);
   std::size_t ref[4] = {0, 0, 0, 0};
   bool haveRef = false;
   double scale = 0;
@@ -93,30 +95,29 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x[i] - cx, dy = y[i] - cy;
       r[i] = std::hypot(dx, dy);
-      phi[i] = std::atan2(dy, dx);
       cs[i] = r[i] > 0 ? dx / r[i] : 1.0;
       sn[i] = r[i] > 0 ? dy / r[i] : 0.0;
     }
     if (!haveRef) {
       // Start from the points nearest to 0, 90, 180 and 270 degrees.
-      double best[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+      double best[4] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
       for (std::size_t i = 0; i < n; ++i) {
         scale = std::max(scale, r[i]);
-        for (int q = 0; q < 4; ++q) {
-          double d = ccwFrom(q * std::numbers::pi / 2, phi[i]);
-          d = std::min(d, kTwoPi - d);
-          if (d < best[q]) {
-            best[q] = d;
+        const double v[4] = {cs[i], sn[i], -cs[i], -sn[i]};
+        for (int q = 0; q < 4; ++q)
+          if (v[q] > best[q]) {
+            best[q] = v[q];
             ref[q] = i;
           }
-        }
       }
       haveRef = true;
       if (ref[0] == ref[1] || ref[1] == ref[2] || ref[2] == ref[3] || ref[3] == ref[0]) return out;
     }
     // Keep the reference sorted by angle as seen from the current centre.
-    std::sort(ref, ref + 4, [&](std::size_t a, std::size_t b) { return phi[a] < phi[b]; });
-    const Chebyshev c = exchange(r, phi, cs, sn, ref, out.iterations);
+    std::sort(ref, ref + 4, [&](std::size_t a, std::size_t b) {
+      return std::atan2(sn[a], cs[a]) < std::atan2(sn[b], cs[b]);
+    });
+    const Chebyshev c = exchange(r, cs, sn, ref, out.iterations);
     if (!c.ok) return out;
     cx += c.dx;
     cy += c.dy;
