@@ -6,6 +6,7 @@ add_executable(contourlab-cli
   cmd_study.cpp
   cmd_gcode.cpp
   cmd_cutting.cpp
+  cmd_ballbar.cpp
 )
 target_link_libraries(contourlab-cli PRIVATE contourlab_core)
 contourlab_warnings(contourlab-cli)

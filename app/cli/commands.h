@@ -9,6 +9,7 @@ int cmdRun(const Args& args);      // run SCENARIO.json --out DIR
 int cmdStudy(const Args& args);    // study STUDY.json --out DIR
 int cmdGcode(const Args& args);    // gcode FILE --segments | --summary
 int cmdCutting(const Args& args);  // cutting identify|fit|forces ...
+int cmdBallbar(const Args& args);  // ballbar SCENARIO.json --out DIR
 int cmdDocs(const Args& args);     // docs scenario (prints docs/scenario.md)
 
 }  // namespace cl::cli

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
     if (cmd == "study") return cmdStudy(args);
     if (cmd == "gcode") return cmdGcode(args);
     if (cmd == "cutting") return cmdCutting(args);
+    if (cmd == "ballbar") return cmdBallbar(args);
     if (cmd == "docs") return cmdDocs(args);
     return fail("unknown command '" + cmd + "' (try --help)");
   } catch (const cl::InputError& e) {

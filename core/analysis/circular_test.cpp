@@ -240,10 +240,15 @@ std::string ballbarSummary(const CircularTestResult& r) {
   if (rep.fit.poor) os << "poor fit: " << rep.fit.note << "\n";
   os << "| diagnosis | value | unit | share of G(b) |\n|---|---|---|---|\n";
   for (const Diagnosis* d : rep.ranked()) {
-    std::string v = std::fabs(d->value) < 5e-4 && d->unit != "mm" ? "0" : formatSignificant(d->value, 3);
+    // Printed to the resolution that means something in each unit (0.01 um, 1 us,
+    // 0.1 ppm or um/m, 1 um of period), so that noise-level digits do not show.
+    const double res = d->unit == "um" ? 0.01 : d->unit == "ms" ? 0.001 : d->unit == "mm" ? 0.001 : 0.1;
+    const double rounded = std::round(d->value / res) * res;
+    std::string v = rounded == 0 ? "0" : formatSignificant(rounded, 4);
     if (rep.fit.poor) v += " (?)";
-    os << "| " << d->label << " | " << v << " | " << d->unit << " | "
-       << (d->pvUm > 0 ? formatSignificant(100 * d->shareOfG, 2) + " %" : "-") << " |\n";
+    std::string share = "-";
+    if (d->pvUm > 0) share = d->shareOfG < 0.001 ? "< 0.1 %" : formatSignificant(100 * d->shareOfG, 3) + " %";
+    os << "| " << d->label << " | " << v << " | " << d->unit << " | " << share << " |\n";
   }
   return os.str();
 }
