@@ -119,7 +119,7 @@ TEST(BuildPathErrors, KeysAndTypes) {
             "error: s.json:1:10: missing key 'radius' in path");
   EXPECT_EQ(errorOf("{\"path\": {\"radius\": 1}}"), "error: s.json:1:10: missing key 'type' in path");
   EXPECT_EQ(errorOf("{\"path\": {\n  \"type\": \"spiral\"}}"),
-            "error: s.json:2:11: path.type = \"spiral\" is not one of line, circle, arc, parabola, involute, "
+            "error: s.json:2:11: path.type = \"spiral\" is not one of line, circle, arc, circular_test, parabola, involute, "
             "bezier, bspline, nurbs, helix, polyline, composite, gcode, dxf or csv");
   EXPECT_EQ(errorOf("{\"path\": {\n  \"type\": \"dxf\", \"file\": \"a.dxf\"}}"),
             "error: s.json:2:11: path type 'dxf' needs the file readers");
@@ -232,7 +232,7 @@ TEST(PathDescs, DescribeEveryTypeAndTheKeysTheReaderAccepts) {
     EXPECT_FALSE(m->doc.empty()) << m->type;
     for (const ParamDesc& p : m->params) EXPECT_FALSE(p.doc.empty()) << m->type << "." << p.key;
   }
-  EXPECT_EQ(types, (std::vector<std::string>{"line", "circle", "arc", "parabola", "involute", "bezier", "bspline",
+  EXPECT_EQ(types, (std::vector<std::string>{"line", "circle", "arc", "circular_test", "parabola", "involute", "bezier", "bspline",
                                              "nurbs", "helix", "polyline", "composite", "gcode", "dxf", "csv"}));
   const ModelDesc* nurbs = findModel(d, "nurbs");
   ASSERT_NE(nurbs, nullptr);

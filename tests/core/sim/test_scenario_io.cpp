@@ -60,7 +60,7 @@ TEST(ScenarioIO, MalformedJson) {
 TEST(ScenarioIO, UnknownKeysAreNamedWithTheirPlace) {
   EXPECT_EQ(errorOf(with("\"name\": \"good\"", "\"nme\": \"good\"")),
             "error: s.json:2:3: unknown key 'nme' at the top level (allowed: name description path feed axes "
-            "contour compare_estimators disturbance paper sampling_time_s iterations settle_time_s "
+            "contour compare_estimators disturbance paper machine sampling_time_s iterations settle_time_s "
             "divergence_limit_mm)");
   std::string e = errorOf(with("\"gain_per_s\": 10.0", "\"gain_per_s\": 10.0, \"gian\": 1"));
   EXPECT_NE(e.find("error: s.json:7:84:"), std::string::npos) << e;
