@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/machine_errors.h"
 #include "gcode/path_import.h"
 #include "geometry/path_json.h"
 #include "sim/batch_estimators.h"
@@ -100,7 +101,8 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
   ref.setRecording(passes > 1);
 
   // Budget: refuse a run beyond the limits before anything per sample is allocated.
-  const bool keepRows = opt.recordTrace || nModels > 0;  // the compared models read the rows
+  const bool keepRows = opt.recordTrace || nModels > 0;
+  const bool machineErrors = s.machine.any();  // the compared models read the rows
   const double bytesPerSample = (keepRows ? sim::traceBytesPerSample(naxes, nModels) : 0.0) +
                                 (passes > 1 ? static_cast<double>(sizeof(motion::Knot)) : 0.0);
   const sim::RunEstimate estimate = sim::estimateRun(s, ref, bytesPerSample);
@@ -133,12 +135,15 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
           opt.progress((static_cast<double>(pass - 1) + std::min(1.0, static_cast<double>(k) / perPass)) / passes);
       }
       const sim::StepResult r = control.step(k, *rs.knot, rs.settling);
-      const sim::ExactError ee = exact(r.truePos);
+      // Geometric machine errors (issue 14): the loop does not see them, the tool
+      // position does; tracking and contour errors are those of the actual position.
+      const Vec3 actual = machineErrors ? s.machine.actual(r.truePos) : r.truePos;
+      const sim::ExactError ee = exact(actual);
       double err[3] = {0, 0, 0};
-      for (int a = 0; a < naxes; ++a) err[a] = r.state.ref[a] - r.truePos[a];
+      for (int a = 0; a < naxes; ++a) err[a] = r.state.ref[a] - actual[a];
       metrics.add(sim::MetricSample{rs.counted, ee.distance, err, r.applied.data()});
       if (keepRows || sink) {
-        const sim::TraceRow row{r.state.t,  r.state.refU, &r.state, r.truePos.data(), r.applied.data(),
+        const sim::TraceRow row{r.state.t,  r.state.refU, &r.state, actual.data(), r.applied.data(),
                                 ee.distance, ee.signedEps, ee.u,     r.epsControl,    rs.counted};
         if (keepRows) recorder.add(row);
         if (sink) sink->row(row);
