@@ -139,8 +139,8 @@ TEST(Draw, AClickLandsWhereItIsAimed) {
   const QCPRange x0 = cp->xAxis->range(), y0 = cp->yAxis->range();
   // Whole millimetres (the grid snaps to 1 mm) spread over the view.
   std::vector<QPointF> aims;
-  for (QPointF f : {QPointF(0.8, 0.2), QPointF(0.2, 0.7), QPointF(0.55, 0.9), QPointF(0.1, 0.1), QPointF(0.5, 0.5)})
-    aims.emplace_back(std::round(x0.lower + f.x() * x0.size()), std::round(y0.lower + f.y() * y0.size()));
+  for (QPointF r : {QPointF(0.8, 0.2), QPointF(0.2, 0.7), QPointF(0.55, 0.9), QPointF(0.1, 0.1), QPointF(0.5, 0.5)})
+    aims.emplace_back(std::round(x0.lower + r.x() * x0.size()), std::round(y0.lower + r.y() * y0.size()));
   int n = 0;
   for (QPointF aim : aims) {
     // Aimed on the screen as it is now (after the previous click's run and replot).
@@ -151,12 +151,13 @@ TEST(Draw, AClickLandsWhereItIsAimed) {
     ASSERT_EQ(static_cast<int>(f.w.drawModel()->points().size()), n);
     EXPECT_EQ(f.w.drawModel()->points().back(), aim) << "click " << n;
     // The drawn path runs and is redrawn; the view stays where it was.
-    if (n >= 2)
+    if (n >= 2) {
       ASSERT_TRUE(test::waitUntil([&] {
         const RunOutputPtr out = f.w.runner()->latest();
         return !f.w.runner()->busy() && out->scenario.path.contains("points") &&
                static_cast<int>(out->scenario.path["points"].size()) == n;
       }));
+    }
     QTest::qWait(2 * PlotWidget::kReplotMs + 20);
     EXPECT_EQ(cp->xAxis->range().lower, x0.lower) << "click " << n;
     EXPECT_EQ(cp->xAxis->range().upper, x0.upper) << "click " << n;

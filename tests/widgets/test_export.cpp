@@ -13,6 +13,7 @@
 
 #include <sstream>
 
+#include "document/scenario_document.h"
 #include "draw/draw_model.h"
 #include "draw/draw_tool.h"
 #include "export/image_export_dialog.h"
