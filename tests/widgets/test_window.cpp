@@ -25,6 +25,7 @@
 #include "io/scenario_io.h"
 #include "panels/model_picker.h"
 #include "panels/results_panel.h"
+#include "plots/learning_plot.h"
 #include "plots/polar_plot.h"
 #include "plots/xy_plot.h"
 #include "runner/sim_runner.h"
@@ -374,7 +375,9 @@ TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
   s.w.resetLayout();
   QTest::qWait(50);
   for (QDockWidget* d : s.w.findChildren<QDockWidget*>())
-    if (d->isVisible()) EXPECT_GE(d->width(), 230) << d->objectName().toStdString();
+    if (d->isVisible()) {
+      EXPECT_GE(d->width(), 230) << d->objectName().toStdString();
+    }
 }
 
 // One unit per quantity: the same labels and units whatever the size of the
@@ -405,18 +408,25 @@ TEST(Window, OneUnitPerQuantityInEveryPlotAndResultsRow) {
     const RunOutputPtr out = s.w.runner()->latest();
     for (const MetricRow& r : metricRows(*out)) {
       const QString l = r.label.toLower();
-      if (l.contains("ise")) EXPECT_EQ(r.unit, "mm²") << run << " " << r.label.toStdString();
-      else if (l.contains("error") || l.contains("peak") || l.contains("e_peak"))
+      if (l.contains("ise")) {
+        EXPECT_EQ(r.unit, "mm²") << run << " " << r.label.toStdString();
+      } else if (l.contains("error") || l.contains("peak") || l.contains("e_peak")) {
         EXPECT_EQ(r.unit, "µm") << run << " " << r.label.toStdString();
-      if (r.unit == "µm") EXPECT_EQ(r.scale, 1000.0) << r.label.toStdString();
-      if (l.contains("feed")) EXPECT_EQ(r.unit, "mm/s") << r.label.toStdString();
+      }
+      if (r.unit == "µm") {
+        EXPECT_EQ(r.scale, 1000.0) << r.label.toStdString();
+      }
+      if (l.contains("feed")) {
+        EXPECT_EQ(r.unit, "mm/s") << r.label.toStdString();
+      }
     }
     // The Results table shows the same units.
     QTableWidget* t = s.w.resultsPanel()->table();
     for (int row = 0; row < t->rowCount(); ++row) {
       const QString l = t->item(row, 0)->text();
-      if (l.contains("error", Qt::CaseInsensitive) && !l.contains("ISE"))
+      if (l.contains("error", Qt::CaseInsensitive) && !l.contains("ISE")) {
         EXPECT_TRUE(l.endsWith("[µm]")) << run << " " << l.toStdString();
+      }
     }
   };
   ASSERT_LT(s.w.runner()->latest()->result.metrics.contour.peak, 0.5);
