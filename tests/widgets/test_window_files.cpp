@@ -58,7 +58,7 @@ TEST(WindowFiles, CtrlZFromAFocusedNumberFieldUndoesTheDocument) {
   w.activateWindow();
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
   w.raiseDock("control");
-  auto* kp = qobject_cast<SliderSpin*>(w.controlPanel()->findChild<ModelPicker*>()->form()->editor("kp"));
+  auto* kp = qobject_cast<SliderSpin*>(w.controlPanel()->axisPicker(0)->form()->editor("kp"));
   ASSERT_NE(kp, nullptr);
   kp->spin()->setFocus();
   kp->spin()->selectAll();

@@ -13,7 +13,10 @@ UndoKeys::UndoKeys(QWidget* root) : QObject(root), root_(root) { qApp->installEv
 bool UndoKeys::eventFilter(QObject* watched, QEvent* e) {
   if (e->type() != QEvent::ShortcutOverride || !root_) return false;
   auto* k = static_cast<QKeyEvent*>(e);
-  if (!k->matches(QKeySequence::Undo) && !k->matches(QKeySequence::Redo)) return false;
+  const QKeySequence pressed(k->keyCombination());
+  if (!k->matches(QKeySequence::Undo) && !k->matches(QKeySequence::Redo) &&
+      pressed != QKeySequence("Ctrl+Shift+Z") && pressed != QKeySequence("Ctrl+Y"))
+    return false;
   auto* w = qobject_cast<QWidget*>(watched);
   if (!w) return false;
   bool inside = false;

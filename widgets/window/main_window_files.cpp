@@ -40,7 +40,8 @@ void MainWindow::buildMenus() {
   QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
-  redo->setShortcuts(QKeySequence::Redo);
+  // Ctrl+Shift+Z on every platform theme (offscreen's generic one offers Ctrl+Y only).
+  redo->setShortcuts({QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")});
   // From anywhere: floating docks and the Compare dialog included, and past a
   // focused number field (util/undo_keys.h).
   undo->setShortcutContext(Qt::ApplicationShortcut);
@@ -196,12 +197,15 @@ void MainWindow::setupAutosave() {
     s.baseDir = QString::fromStdString(doc_->scenario().baseDir);
     return s;
   });
-  connect(doc_, &ScenarioDocument::changed, autosave_, [this]() {
+  // The stack's index, not ScenarioDocument::changed: that fires inside the
+  // command's redo(), before the stack knows it is no longer clean.
+  connect(doc_->undoStack(), &QUndoStack::indexChanged, autosave_, [this]() {
     if (doc_->isModified()) autosave_->schedule();
     else autosave_->clear();
   });
   connect(doc_->undoStack(), &QUndoStack::cleanChanged, autosave_, [this](bool clean) {
     if (clean) autosave_->clear();
+    else autosave_->schedule();
   });
 }
 
