@@ -128,6 +128,8 @@ TEST(Export, ExportsShowDataOnlyAndTheReadoutDoesNotOutstayTheMouse) {
   l.w.drawModel()->startNew();
   l.w.drawTool()->press({1, 1}, Qt::LeftButton);
   l.w.drawTool()->release();
+  // The same view as the clean picture (drawing freezes the view; fit it again).
+  xy->fitView();
   QTest::qWait(100);
   hover();
   ASSERT_TRUE(xy->crosshairVisible());

@@ -358,6 +358,8 @@ TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
     QTest::qWait(30);
     for (QWidget* c : s.w.findChildren<QWidget*>()) {
       if (!c->isVisible() || c->isWindow()) continue;
+      // Qt's own dock title buttons are drawn smaller than their hint by Qt itself.
+      if (c->objectName().startsWith("qt_dockwidget_")) continue;
       // Contents of a scroll area may be cut by its viewport: that is scrolling.
       const QSize hint = c->minimumSizeHint();
       if (!hint.isValid()) continue;
