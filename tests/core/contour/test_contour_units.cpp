@@ -169,8 +169,9 @@ TEST(CecUnits, WithoutAnInjectKeyTheCorrectionEntersAtTheOutputAsDescribed) {
   c.reset(ContourControllerContext{1e-3, 2, nullptr}, false);
   SampleState s = sample2D();
   const Vec3 n(0, 1, 0);
-  EXPECT_EQ(c.errorCorrection(s, estimate(0.01, n, 0.01 * n)), Vec3::Zero());
-  EXPECT_NEAR(c.outputCorrection(s, ContourEstimate{}, Vec3::Zero()).y(), 2.0 * 0.01, 1e-15);
+  const ContourCorrection cc = c.correct(s, estimate(0.01, n, 0.01 * n));
+  EXPECT_EQ(cc.error, Vec3::Zero());
+  EXPECT_NEAR(cc.output.y(), 2.0 * 0.01, 1e-15);
   // The cross-coupled controllers' default stays error.
   EXPECT_EQ(CrossCoupledController(ParamValues{}).inject(), Inject::Error);
 }
