@@ -8,7 +8,7 @@
 #   geometry <- analysis (circle fit, ballbar figures)
 #   everything above <- sim <- io <- study
 #   io, sim <- capture (recorded runs: reader, analyse, identify)
-#   io, sim <- cl_ballbar (core/analysis: circular-test runs)
+#   analysis, io, sim <- ballbar (circular-test runs)
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -19,7 +19,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study capture)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study capture ballbar)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()
@@ -31,5 +31,3 @@ foreach(area ${CONTOURLAB_AREAS})
     target_link_libraries(contourlab_core INTERFACE cl_${area})
   endif()
 endforeach()
-# core/analysis also builds the circular-test runs (cl_ballbar, above sim and io).
-target_link_libraries(contourlab_core INTERFACE cl_ballbar)

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "analysis/circular_test.h"
+#include "ballbar/circular_test.h"
 #include "commands.h"
 #include "io/scenario_io.h"
 #include "util/error.h"

@@ -48,6 +48,15 @@ int main(int argc, char** argv) {
   if (args.size() > 1) return usageError("give at most one scenario file");
   const bool screenshot = cli.isSet(shot);
 
+  // Bad values are refused before any window exists.
+  double magnification = 0;
+  if (cli.isSet(magnify)) {
+    bool ok = false;
+    magnification = cli.value(magnify).toDouble(&ok);
+    if (!ok || !(magnification >= 1 && magnification <= 10000))
+      return usageError("--magnify needs a number from 1 to 10000");
+  }
+
   // Screenshots are reproducible: no saved layout or session is read or written.
   cl::gui::WindowOptions opt;
   opt.persist = !screenshot;
@@ -68,12 +77,7 @@ int main(int argc, char** argv) {
                       cl::gui::CentralViews::viewNames().join(", ") + ")");
   if (cli.isSet(dock) && !w.raiseDock(cli.value(dock)))
     return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control, results or cutting)");
-  if (cli.isSet(magnify)) {
-    bool ok = false;
-    const double m = cli.value(magnify).toDouble(&ok);
-    if (!ok || !(m >= 1 && m <= 10000)) return usageError("--magnify needs a number from 1 to 10000");
-    w.views()->setMagnification(m);
-  }
+  if (cli.isSet(magnify)) w.views()->setMagnification(magnification);
 
   cl::gui::ScreenshotTaker* taker = nullptr;
   if (screenshot) taker = new cl::gui::ScreenshotTaker(&w, cli.value(shot), &w);

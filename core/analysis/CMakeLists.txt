@@ -6,9 +6,3 @@
 contourlab_area(cl_analysis
   SOURCES circle_fit.cpp min_zone.cpp ballbar.cpp machine_errors.cpp
   DEPS cl_geometry cl_util)
-
-# Circular tests as runs (path type circular_test): per-direction arc runs through
-# simulate() and their analysis, ballbar.json. Above io; not a dependency of sim.
-contourlab_area(cl_ballbar
-  SOURCES circular_test.cpp
-  DEPS cl_analysis cl_io cl_sim)

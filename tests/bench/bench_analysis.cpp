@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "analysis/circular_test.h"
+#include "ballbar/circular_test.h"
 #include "io/scenario_io.h"
 
 namespace {

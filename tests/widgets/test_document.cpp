@@ -97,6 +97,11 @@ TEST(Document, StarterPathsOfEveryGeometricTypeBuild) {
     if (d->type == "circle") {
       EXPECT_EQ(kind, "arc");
       EXPECT_NEAR(c->length(), 2 * std::numbers::pi * 4, 1e-9);
+    } else if (d->type == "circular_test") {
+      // Both directions, each a full turn plus a lead arc at either end (lead_deg).
+      EXPECT_EQ(kind, "composite");
+      const double lead = s.path.at("lead_deg").get<double>() * std::numbers::pi / 180;
+      EXPECT_NEAR(c->length(), 2 * 4 * (2 * std::numbers::pi + 2 * lead), 1e-9);
     } else {
       EXPECT_EQ(kind, d->type) << s.path.dump();
     }

@@ -295,7 +295,8 @@ Json starterPath(const std::string& type, const Json& current) {
   if (type == "line") {
     p["from"] = pt(x0, y0);
     p["to"] = pt(x1, y1);
-  } else if (type == "circle" || type == "arc" || type == "helix" || type == "involute") {
+  } else if (type == "circle" || type == "arc" || type == "helix" || type == "involute" ||
+             type == "circular_test") {
     p["center"] = pt(cx, cy);
     if (type == "helix") p["center"] = Json::array({cx, cy, 0.0});
     if (type == "involute") p["base_radius"] = half / 8;

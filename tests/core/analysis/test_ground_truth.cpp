@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "analysis/circular_test.h"
+#include "ballbar/circular_test.h"
 #include "io/scenario_io.h"
 
 using namespace cl;

@@ -24,7 +24,7 @@ set_tests_properties(gui_smoke_bad_file PROPERTIES LABELS display TIMEOUT 60)
 # PASS_REGULAR_EXPRESSION alone would ignore the exit code).
 add_test(NAME gui_cli_bad_magnify
          COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:contourlab>
-                 "-DARGS=${PROJECT_SOURCE_DIR}/resources/scenarios/default.json\;--magnify\;0\;--screenshot\;${CMAKE_CURRENT_BINARY_DIR}/never.png"
+                 "-DARGS=${PROJECT_SOURCE_DIR}/resources/scenarios/default.json|--magnify|0|--screenshot|${CMAKE_CURRENT_BINARY_DIR}/never.png"
                  -DEXIT=2 "-DMESSAGE=error: --magnify needs a number from 1 to 10000"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
 set_tests_properties(gui_cli_bad_magnify PROPERTIES LABELS widgets TIMEOUT 60

@@ -1,4 +1,4 @@
-#include "analysis/circular_test.h"
+#include "ballbar/circular_test.h"
 
 #include <cmath>
 #include <numbers>
