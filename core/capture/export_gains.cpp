@@ -5,6 +5,8 @@
 
 #include "control/axis_controller.h"
 #include "control/contour_controller.h"
+#include "control/pid.h"
+#include "plant/imperfections.h"
 #include "plant/axis_plant.h"
 
 namespace cl::capture {
@@ -26,9 +28,10 @@ HalPid halPid(const AxisSpec& axis, double T, const std::string& outputIn, const
     throw InputError({}, "export: axis " + axis.name + " has controller '" + type +
                              "'; LinuxCNC's pid takes p, pd or pid");
   if (units != "mm" && units != "inch") throw InputError({}, "export: --units is mm or inch");
-  const ParamValues& c = axis.controller.values;
-  const double kp = c.get("kp", 0.0), ki = c.get("ki", 0.0), kd = c.get("kd", 0.0);
-  const double vff = c.get("velocity_ff", 0.0), aff = c.get("accel_ff", 0.0);
+  // The gains through the controller's own description (p has no ki/kd: they stay 0).
+  const PidController::Gains g =
+      PidController::fromValues(axis.controller.values, *findModel(axisControllerDescs(), type));
+  const double kp = g.kp, ki = g.ki, kd = g.kd, vff = g.velocityFf, aff = g.accelFf;
   auto plant = makePlant(axis.plant, PlantContext{T});
   const double gv = plant->steadyInputForVelocity(1.0), ga = plant->inputForAcceleration(1.0);
 
@@ -64,8 +67,8 @@ HalPid halPid(const AxisSpec& axis, double T, const std::string& outputIn, const
   p.FF2 = aff * ga * eScale;
   const double sat = plant->inputLimit();
   p.maxOutput = std::isfinite(sat) ? sat * scale : 0.0;
-  p.deadband = axis.imperfections.get("resolution_mm", 0.0) / len * 0.5;
-  if (ki > 0 && c.has("integral_limit")) p.maxErrorI = c.get("integral_limit") / ki / len;
+  p.deadband = imperfectionParams(axis.imperfections).resolution / len * 0.5;
+  if (ki > 0 && std::isfinite(g.integralLimit)) p.maxErrorI = g.integralLimit / ki / len;
   p.notes.push_back("error e in " + std::string(units == "inch" ? "inch" : "mm") + " (machine units), period " +
                     num(T) + " s; ours: kp " + num(kp) + " u/mm, ki " + num(ki) + " u/(mm s), kd " + num(kd) +
                     " u s/mm");
@@ -74,8 +77,8 @@ HalPid halPid(const AxisSpec& axis, double T, const std::string& outputIn, const
   if (vff != 0 || aff != 0)
     p.notes.push_back("FF1 = velocity_ff * " + num(gv) + " u/(mm/s) * " + num(eScale) + ", FF2 = accel_ff * " +
                       num(ga) + " u/(mm/s^2) * " + num(eScale));
-  if (c.get("derivative_filter_s", 0.0) > 0)
-    p.notes.push_back("our derivative filter (" + num(c.get("derivative_filter_s")) +
+  if (g.filter > 0)
+    p.notes.push_back("our derivative filter (" + num(g.filter) +
                       " s) has no pid counterpart: LinuxCNC's D acts on the raw difference");
   if (p.maxErrorI > 0)
     p.notes.push_back("integral limit: setp pid.N.maxerrorI " + num(p.maxErrorI) + " (integral_limit / ki)");

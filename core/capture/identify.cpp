@@ -13,6 +13,7 @@
 
 #include "control/axis_controller.h"
 #include "plant/axis_plant.h"
+#include "plant/second_order_plant.h"
 #include "sim/axis_runtime.h"
 
 namespace cl::capture {
@@ -155,7 +156,8 @@ std::vector<std::vector<double>> seeds(const AxisData& d, const Family& fam, con
   if (fam.type == "type1") return {ok ? std::vector<double>{tau, K} : std::vector<double>{0.05, 10.0}};
   if (fam.type == "second_order") {
     // x'' = g u - beta x': tau = 1/beta, K = g/beta.
-    const double pitch = base.get("pitch_mm", 5.0), kt = base.get("torque_constant_nm", 2.5);
+    const SecondOrderPlant::Params sp = SecondOrderPlant::fromValues(base);
+    const double pitch = sp.pitch, kt = sp.torqueConstant;
     double beta = ok ? 1.0 / tau : 10.0, g = ok ? K / tau : 100.0;
     double J = pitch * kt / (2 * std::numbers::pi * g);
     return {{J, beta * J}};
