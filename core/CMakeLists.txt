@@ -9,6 +9,8 @@
 #   everything above <- sim <- io <- study
 #   io, sim <- capture (recorded runs: reader, analyse, identify)
 #   analysis, io, sim <- ballbar (circular-test runs)
+#   io, sim <- frequency (exact loop analysis, measured response, relay autotune)
+#   frequency, study <- tune (the optimiser on the contour error)
 function(contourlab_area target)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${target} STATIC ${A_SOURCES})
@@ -19,7 +21,7 @@ function(contourlab_area target)
   contourlab_warnings(${target})
 endfunction()
 
-set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study capture ballbar)
+set(CONTOURLAB_AREAS util geometry gcode plant cutting motion estimate control analysis sim io study capture ballbar frequency tune)
 foreach(area ${CONTOURLAB_AREAS})
   add_subdirectory(${area})
 endforeach()
