@@ -11,7 +11,9 @@ PACKAGES=(
   libvtk9-dev
   libeigen3-dev nlohmann-json3-dev libdxflib-dev libboost-math-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   xvfb xauth poppler-utils
+  desktop-file-utils appstream lintian dpkg-dev
 )
 
 contourlab_install_packages() {
