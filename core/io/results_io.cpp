@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <iomanip>
 #include <sstream>
 
@@ -32,52 +34,126 @@ Json statsJson(const ErrorStats& e) {
 
 }  // namespace
 
-// The digits come from the shortest round-trip form (std::to_chars without a
-// precision, several times faster than with one) and are rounded to 10. That
-// equals rounding the exact binary value unless the shortest form has 11 digits
-// ending in 5 (a tie in decimal that may not be one in binary): then the exact
-// conversion decides. With 12 or more shortest digits no 10-digit rounding
-// boundary (11 digits) can lie between the value and its shortest form, which is
-// the shortest of all round-tripping strings; with 10 or fewer the form is its own
-// 10-digit rounding. (All this for normal doubles; the rest take the exact path.)
+// Ten significant digits as printf("%.10g") prints them. Most values take the
+// digits from one long-double multiplication (tenDigits below, several times faster
+// than any string conversion); the rest (near a rounding tie, tiny or huge
+// magnitudes) come from the shortest round-trip form (std::to_chars without a
+// precision) rounded to 10. That equals rounding the exact binary value unless the
+// shortest form has 11 digits ending in 5 (a tie in decimal that may not be one in
+// binary): then the exact conversion decides. With 12 or more shortest digits no
+// 10-digit rounding boundary (11 digits) can lie between the value and its shortest
+// form, which is the shortest of all round-tripping strings; with 10 or fewer the
+// form is its own 10-digit rounding. (All this for normal doubles; the rest take the
+// exact path.) tests/core/sim/test_number_format.cpp compares with to_chars.
 namespace {
+
+// Powers of ten that are exact doubles (10^22 is the last one).
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The 10 significant digits of a (> 0) with its decimal exponent e, without a string
+// conversion: s = a * 10^(9-e) as an unevaluated sum hi + lo (the product's exact
+// residual by fma, or the quotient's exact remainder), so s is known to ~1e-16
+// relative, then rounded to the integer of 10 digits. Returns false, leaving the
+// caller to the exact conversion, where 10^|9-e| is not an exact double or where s
+// lies within 1e-7 of a rounding tie.
+bool tenDigits(double a, char* d, int& n, int& e) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int e2 = static_cast<int>((bits >> 52) & 0x7ff) - 1023;
+  e = (e2 * 78913) >> 18;  // floor(e2 log10 2) <= floor(log10 a)
+  double hi = 0.0, lo = 0.0;
+  auto scale = [&](int ex) {
+    const int k = 9 - ex;
+    if (k > 22 || k < -22) return false;
+    if (k >= 0) {
+      hi = a * kPow10[k];
+      lo = std::fma(a, kPow10[k], -hi);
+    } else {
+      hi = a / kPow10[-k];
+      lo = std::fma(-hi, kPow10[-k], a) / kPow10[-k];
+    }
+    return true;
+  };
+  if (!scale(e)) return false;
+  if (hi > 1e10 || (hi == 1e10 && lo >= 0)) {  // e was one too small
+    if (!scale(++e)) return false;
+  }
+  if (hi < 1e9 || (hi == 1e9 && lo < 0) || hi > 1e10) return false;
+  auto m = static_cast<std::int64_t>(hi);  // truncation; hi >= 1e9 > 0
+  double frac = (hi - static_cast<double>(m)) + lo;
+  if (frac < 0) {
+    --m;
+    frac += 1.0;
+  } else if (frac >= 1.0) {
+    ++m;
+    frac -= 1.0;
+  }
+  if (std::fabs(frac - 0.5) < 1e-7) return false;
+  if (frac > 0.5) ++m;
+  if (m >= 10000000000LL) {  // 9.9999999996 -> 10
+    m = 1000000000LL;
+    ++e;
+  }
+  // Two independent 5-digit halves in 32-bit arithmetic (short dependency chains).
+  auto five = [](std::uint32_t v, char* out) {
+    for (int i = 4; i >= 0; --i) {
+      out[i] = static_cast<char>('0' + v % 10u);
+      v /= 10u;
+    }
+  };
+  const auto um = static_cast<std::uint64_t>(m);
+  five(static_cast<std::uint32_t>(um / 100000u), d);
+  five(static_cast<std::uint32_t>(um % 100000u), d + 5);
+  n = 10;
+  return true;
+}
 
 // Writes the number at o (at most 32 characters); returns the end.
 char* putNumber(char* o, double v) {
-  char buf[48];
+  if (v == 0) {
+    if (std::signbit(v)) *o++ = '-';
+    *o++ = '0';
+    return o;
+  }
   // Subnormal and near-subnormal values carry fewer bits than the argument needs.
   if (!(std::fabs(v) >= 1e-290) || !std::isfinite(v))
     return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-  // buf holds [-]d[.ddd]e(+|-)XX
-  const char* p = buf;
-  const bool neg = *p == '-';
-  if (neg) ++p;
+  const bool neg = v < 0;
   char d[24];
   int n = 0;
-  for (; p < r.ptr && *p != 'e'; ++p)
-    if (*p != '.') d[n++] = *p;
   int e = 0;
-  {
-    const char* q = p + 1;
-    const bool eneg = *q == '-';
-    ++q;
-    for (; q < r.ptr; ++q) e = e * 10 + (*q - '0');
-    if (eneg) e = -e;
-  }
-  if (n > 10) {
-    if (n == 11 && d[10] == '5') return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
-    const bool up = d[10] >= '5';
-    n = 10;
-    if (up) {
-      int i = 9;
-      while (i >= 0 && d[i] == '9') d[i--] = '0';
-      if (i >= 0) {
-        ++d[i];
-      } else {  // 9.999999999x -> 10
-        d[0] = '1';
-        for (int j = 1; j < 10; ++j) d[j] = '0';
-        ++e;
+  if (!tenDigits(std::fabs(v), d, n, e)) {
+    char buf[48];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+    // buf holds [-]d[.ddd]e(+|-)XX
+    const char* p = buf;
+    if (neg) ++p;
+    n = 0;
+    for (; p < r.ptr && *p != 'e'; ++p)
+      if (*p != '.') d[n++] = *p;
+    e = 0;
+    {
+      const char* q = p + 1;
+      const bool eneg = *q == '-';
+      ++q;
+      for (; q < r.ptr; ++q) e = e * 10 + (*q - '0');
+      if (eneg) e = -e;
+    }
+    if (n > 10) {
+      if (n == 11 && d[10] == '5') return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
+      const bool up = d[10] >= '5';
+      n = 10;
+      if (up) {
+        int i = 9;
+        while (i >= 0 && d[i] == '9') d[i--] = '0';
+        if (i >= 0) {
+          ++d[i];
+        } else {  // 9.999999999x -> 10
+          d[0] = '1';
+          for (int j = 1; j < 10; ++j) d[j] = '0';
+          ++e;
+        }
       }
     }
   }
