@@ -11,6 +11,10 @@ option(CONTOURLAB_WERROR "Treat compiler warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ContourLabSettings)
+include(ContourLabVersion)
+# Installed folders are 0755 whatever the umask of the build (Debian policy, lintian).
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+    WORLD_READ WORLD_EXECUTE)
 
 add_subdirectory(core)
 add_subdirectory(app)

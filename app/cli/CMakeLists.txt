@@ -9,6 +9,6 @@ add_executable(contourlab-cli
   cmd_analyse.cpp cmd_identify.cpp cmd_export.cpp
   cmd_ballbar.cpp
 )
-target_link_libraries(contourlab-cli PRIVATE contourlab_core)
+target_link_libraries(contourlab-cli PRIVATE contourlab_core contourlab_version)
 contourlab_warnings(contourlab-cli)
 install(TARGETS contourlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,5 @@
 // contourlab: the desktop application (SPEC section 9).
-//   contourlab [SCENARIO.json] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
+//   contourlab [SCENARIO.json or PATH FILE] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
 //              [--dock path|machine|control|results|cutting] [--size WxH] [--magnify M]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
@@ -9,6 +9,7 @@
 
 #include <cstdio>
 
+#include "contourlab_version.h"
 #include "util/memory.h"
 #include "window/app_setup.h"
 #include "window/central_views.h"
@@ -29,12 +30,16 @@ int main(int argc, char** argv) {
   cl::gui::prepareApplication();
   QApplication app(argc, argv);
   cl::gui::setupApplication(app);
+  app.setApplicationVersion(CONTOURLAB_VERSION_FULL);  // --version and Help > About: CMake + git describe
 
   QCommandLineParser cli;
-  cli.setApplicationDescription("ContourLab: CNC contouring-control lab");
+  cli.setApplicationDescription(
+      "ContourLab: CNC contouring-control lab.\n"
+      "FILE is a scenario (.json) or a path file (G-code .ngc, .dxf, .csv) that becomes the path of the last\n"
+      "session's scenario. More: man contourlab, and Help > User guide in the window.");
   cli.addHelpOption();
   cli.addVersionOption();
-  cli.addPositionalArgument("scenario", "Scenario file to open (JSON, as contourlab-cli reads it).");
+  cli.addPositionalArgument("file", "Scenario file to open (JSON, as contourlab-cli reads it), or a path file.");
   const QCommandLineOption shot("screenshot", "Save the window as PNG after the first result and exit.", "file");
   const QCommandLineOption view("view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".",
                                 "name");
@@ -82,7 +87,15 @@ int main(int argc, char** argv) {
   cl::gui::ScreenshotTaker* taker = nullptr;
   if (screenshot) taker = new cl::gui::ScreenshotTaker(&w, cli.value(shot), &w);
 
-  if (!args.isEmpty()) {
+  if (!args.isEmpty() && !args.first().endsWith(".json", Qt::CaseInsensitive)) {
+    // A path file (a double-clicked .ngc): the last session's scenario with that path.
+    w.restoreLastSession();
+    QString err;
+    if (!w.openAnyFile(args.first(), &err) && screenshot) {
+      std::fprintf(stderr, "%s\n", err.toLocal8Bit().constData());
+      return 2;
+    }
+  } else if (!args.isEmpty()) {
     QString err;
     if (!w.openScenario(args.first(), &err) && screenshot) {
       // Headless use is scripted: the same one-line error and exit code as the CLI.
