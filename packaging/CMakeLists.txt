@@ -2,6 +2,8 @@
 # makes a Debian package and a .tar.gz of the installed tree: bin/contourlab,
 # bin/contourlab-cli, share/contourlab/{scenarios,data}, the .desktop file, icon
 # and AppStream metainfo.
+add_subdirectory(docgen)
+
 set(CPACK_PACKAGE_NAME "contourlab")
 set(CPACK_PACKAGE_VENDOR "ContourLab developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CNC contouring-control lab: toolpaths, axis dynamics, contour-error models and controllers")
