@@ -4,6 +4,12 @@
 # and AppStream metainfo.
 add_subdirectory(docgen)
 
+# Desktop integration (validated by the ctest release.desktop).
+if(CONTOURLAB_BUILD_GUI)
+  install(FILES contourlab.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES io.github.contourlab.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+endif()
+
 set(CPACK_PACKAGE_NAME "contourlab")
 set(CPACK_PACKAGE_VENDOR "ContourLab developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CNC contouring-control lab: toolpaths, axis dynamics, contour-error models and controllers")

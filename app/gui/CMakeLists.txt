@@ -4,9 +4,5 @@ add_executable(contourlab main.cpp)
 target_link_libraries(contourlab PRIVATE contourlab_widgets contourlab_version)
 contourlab_warnings(contourlab)
 install(TARGETS contourlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/contourlab.desktop
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/io.github.contourlab.metainfo.xml
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/contourlab.svg
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+# The .desktop file, metainfo, icons and MIME types are installed by packaging/ and
+# resources/.

@@ -16,6 +16,9 @@ add_test(NAME release.completion COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/che
          ${gen}/completion/contourlab-cli $<TARGET_FILE:contourlab-cli>)
 set_tests_properties(release.completion PROPERTIES LABELS cli)
 
+find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
+find_program(APPSTREAMCLI appstreamcli)
+find_program(XMLLINT xmllint)
 if(CONTOURLAB_BUILD_GUI)
   add_test(NAME release.version.gui COMMAND contourlab --version)
   set_tests_properties(release.version.gui PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
@@ -24,3 +27,11 @@ if(CONTOURLAB_BUILD_GUI)
            -DPROGRAM=$<TARGET_FILE:contourlab> -DKIND=gui -P ${CMAKE_CURRENT_SOURCE_DIR}/check_man.cmake)
   set_tests_properties(release.man.gui PROPERTIES LABELS widgets)
 endif()
+# The validators on the files as installed (cmake --install into a fresh prefix,
+# then desktop-file-validate, appstreamcli validate --no-net, and the MIME types
+# through update-mime-database): check_desktop.cmake.
+add_test(NAME release.desktop COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+         -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix -DGUI=${CONTOURLAB_BUILD_GUI}
+         -DDESKTOP_FILE_VALIDATE=${DESKTOP_FILE_VALIDATE} -DAPPSTREAMCLI=${APPSTREAMCLI}
+         -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_desktop.cmake)
+set_tests_properties(release.desktop PROPERTIES LABELS cli)
