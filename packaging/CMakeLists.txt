@@ -10,6 +10,12 @@ if(CONTOURLAB_BUILD_GUI)
   install(FILES io.github.contourlab.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 endif()
 
+# The user guide, read by Help > User guide (widgets/help) and shipped with its
+# pictures: share/contourlab/help/user-guide.md and images/.
+install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md DESTINATION ${CMAKE_INSTALL_DATADIR}/contourlab/help)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images/ DESTINATION ${CMAKE_INSTALL_DATADIR}/contourlab/help/images
+        FILES_MATCHING PATTERN "*.png")
+
 set(CPACK_PACKAGE_NAME "contourlab")
 set(CPACK_PACKAGE_VENDOR "ContourLab developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CNC contouring-control lab: toolpaths, axis dynamics, contour-error models and controllers")

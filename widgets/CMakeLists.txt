@@ -7,6 +7,7 @@ find_package(QCustomPlotQt6 REQUIRED)
 if(CONTOURLAB_BUILD_VTK)
   add_subdirectory(view3d)
 endif()
+add_subdirectory(help)  # the user guide window, the docks' "?", About (release helper)
 
 add_library(contourlab_widgets STATIC
   runner/run_types.h runner/mailbox.h runner/mailbox.cpp
@@ -55,4 +56,5 @@ if(TARGET contourlab_view3d)
   target_link_libraries(contourlab_widgets PRIVATE contourlab_view3d)
   target_compile_definitions(contourlab_widgets PRIVATE CONTOURLAB_HAVE_VTK=1)
 endif()
+target_link_libraries(contourlab_widgets PUBLIC contourlab_help)
 contourlab_warnings(contourlab_widgets)

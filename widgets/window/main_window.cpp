@@ -12,6 +12,9 @@
 #include <cmath>
 
 #include "document/scenario_document.h"
+#include "help/dock_help.h"
+#include "help/help_browser.h"
+#include "help/help_sections.h"
 #include "draw/draw_model.h"
 #include "draw/draw_tool.h"
 #include "io/scenario_io.h"
@@ -130,6 +133,11 @@ void MainWindow::buildDocks() {
   docks_[2] = makeDock(this, "Control", "dock-control", controlPanel_);
   docks_[3] = makeDock(this, "Results", "dock-results", resultsPanel_);
   docks_[4] = makeDock(this, "Cutting", "dock-cutting", cuttingPanel_);
+  // Each dock's "?" opens the user guide at its section (widgets/help).
+  for (QDockWidget* d : docks_) {
+    const QString name = d->objectName().mid(5);  // "dock-path" -> "path"
+    help::addDockHelpButton(d, help::dockSection(name), [this](const QString& s) { help::openUserGuide(this, s); });
+  }
   addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
   tabifyDockWidget(docks_[0], docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);

@@ -18,6 +18,8 @@
 #include "draw/draw_tool.h"
 #include "export/image_export_dialog.h"
 #include "export/result_export.h"
+#include "help/about.h"
+#include "help/help_browser.h"
 #include "panels/path_panel.h"
 #include "plots/plot_widget.h"
 #include "draw/draw_model.h"
@@ -77,6 +79,8 @@ void MainWindow::buildMenus() {
                    [this]() { showCompare(); });
 
   QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&User guide", QKeySequence::HelpContents, this, [this]() { ::cl::help::openUserGuide(this); });
+  help->addSeparator();
   help->addAction("&About ContourLab", this, &MainWindow::actAbout);
   help->addAction("About &Qt", qApp, &QApplication::aboutQt);
 }
@@ -361,13 +365,6 @@ void MainWindow::actExportMetrics() {
   else status_->showError(err);
 }
 
-void MainWindow::actAbout() {
-  QMessageBox::about(this, "About ContourLab",
-                     QString("<h3>ContourLab %1</h3>"
-                             "<p>A lab for CNC contouring control: toolpaths, axis dynamics, contour-error "
-                             "models and controllers, tuned live.</p>"
-                             "<p>The same engine runs headless as <tt>contourlab-cli</tt>.</p>")
-                         .arg(QApplication::applicationVersion()));
-}
+void MainWindow::actAbout() { help::showAbout(this); }
 
 }  // namespace cl::gui
