@@ -14,6 +14,7 @@ PACKAGES=(
   libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   xvfb xauth poppler-utils
   desktop-file-utils appstream lintian dpkg-dev
+  groff-base man-db shared-mime-info libglib2.0-bin
 )
 
 contourlab_install_packages() {

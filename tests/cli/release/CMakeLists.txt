@@ -18,7 +18,6 @@ set_tests_properties(release.completion PROPERTIES LABELS cli)
 
 find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
 find_program(APPSTREAMCLI appstreamcli)
-find_program(XMLLINT xmllint)
 if(CONTOURLAB_BUILD_GUI)
   add_test(NAME release.version.gui COMMAND contourlab --version)
   set_tests_properties(release.version.gui PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
