@@ -16,9 +16,18 @@ set(expect bin/contourlab-cli share/contourlab/scenarios/default.json
     share/icons/hicolor/scalable/apps/contourlab.svg)
 if(GUI)
   list(APPEND expect bin/contourlab share/applications/contourlab.desktop share/man/man1/contourlab.1.gz
-       share/metainfo/io.github.contourlab.metainfo.xml share/icons/hicolor/48x48/apps/contourlab.png
-       share/contourlab/help/images/main_window.png)
+       share/metainfo/io.github.contourlab.metainfo.xml share/icons/hicolor/48x48/apps/contourlab.png)
 endif()
+# Every picture the installed guide shows is installed beside it.
+file(READ "${PREFIX}/share/contourlab/help/user-guide.md" guide)
+string(REGEX MATCHALL "\\(images/[^)]+\\)" pictures "${guide}")  # no ']' in a CMake list
+if(NOT pictures)
+  message(FATAL_ERROR "the installed user guide shows no picture")
+endif()
+foreach(p ${pictures})
+  string(REGEX REPLACE "^\\((.*)\\)$" "\\1" p "${p}")
+  list(APPEND expect "share/contourlab/help/${p}")
+endforeach()
 foreach(f ${expect})
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
