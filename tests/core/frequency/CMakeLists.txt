@@ -1,0 +1,3 @@
+contourlab_core_test(test_frequency
+  SOURCES test_loop.cpp
+  LIBS cl_frequency)
