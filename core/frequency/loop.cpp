@@ -32,8 +32,8 @@ void addNote(std::string& notes, const std::string& n) {
 [[noreturn]] void noLinearModel(const JsonNode* axes, const std::string& axis, const std::string& msg) {
   if (axes && axes->has(axis)) {
     const JsonNode ax = axes->at(axis);
-    if (ax.has("plant")) ax.at("plant").fail(msg);
-    ax.fail(msg);
+    if (ax.has("plant")) ax.at("plant").fail("axis " + axis + " plant: " + msg);
+    ax.fail("axis " + axis + ": " + msg);
   }
   throw InputError({}, "axes." + axis + ".plant: " + msg);
 }

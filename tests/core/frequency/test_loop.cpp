@@ -13,6 +13,7 @@
 #include "frequency/loop.h"
 #include "io/scenario_io.h"
 #include "sim/axis_runtime.h"
+#include "sim/simulation.h"
 #include "util/error.h"
 
 using namespace cl;
@@ -248,4 +249,29 @@ TEST(FrequencyLoop, MassFrictionWithoutViscousHasNoLinearModel) {
     EXPECT_EQ(e.loc().line, 3) << e.formatted();
     EXPECT_GT(e.loc().col, 1);
   }
+}
+
+TEST(FrequencyLoop, PredictedEllipseIsTheSimulatedOne) {
+  // The default machine without friction, four turns: after the transient the tool's
+  // radius swings between the predicted r_min and r_max (mismatched axes, PD with the
+  // derivative zero: |T| > 1, so the circle grows).
+  const std::string text = R"({"name": "d", "sampling_time_s": 0.001,
+    "path": {"type": "circle", "center": [0, 0], "radius": 10, "start_deg": 0, "ccw": true, "turns": 4},
+    "feed": {"rate_mm_s": 62, "profile": "constant"},
+    "axes": {"x": {"plant": {"type": "type1", "time_constant_s": 0.045, "gain_per_s": 10.0},
+                   "controller": {"type": "pid", "kp": 5, "ki": 0, "kd": 0.1}},
+             "y": {"plant": {"type": "type1", "time_constant_s": 0.065, "gain_per_s": 11.5},
+                   "controller": {"type": "pid", "kp": 5, "ki": 0, "kd": 0.1}}}})";
+  const io::LoadedScenario ls = io::readScenarioText(text);
+  const freq::FrequencyReport r = freq::analyseScenario(ls.scenario);
+  const SimResult sr = simulate(ls.scenario, *ls.path);
+  double lo = 1e9, hi = 0;
+  for (std::size_t k = sr.trace.size() / 2; k < sr.trace.size(); ++k) {
+    const double rad = std::hypot(sr.trace.pos[0][k], sr.trace.pos[1][k]);
+    lo = std::min(lo, rad);
+    hi = std::max(hi, rad);
+  }
+  EXPECT_NEAR(lo, r.circle_r_min_mm, 1e-6);
+  EXPECT_NEAR(hi, r.circle_r_max_mm, 1e-6);
+  EXPECT_GT(r.circle_r_max_mm - r.circle_r_min_mm, 0.1);  // the mismatch is visible
 }
