@@ -11,6 +11,7 @@ int cmdGcode(const Args& args);    // gcode FILE --segments | --summary
 int cmdCutting(const Args& args);  // cutting identify|fit|forces ...
 int cmdBallbar(const Args& args);  // ballbar SCENARIO.json --out DIR
 int cmdBode(const Args& args);     // bode SCENARIO.json --out DIR (cmd_bode.cpp)
+int cmdAutotune(const Args& args); // autotune SCENARIO.json --axis A --out DIR (cmd_autotune.cpp)
 int cmdDocs(const Args& args);     // docs scenario (prints docs/scenario.md)
 int cmdCapture(const std::string& cmd, const Args& args);  // analyse | identify | export (cmd_analyse.cpp)
 

@@ -21,6 +21,7 @@ void usage(std::ostream& os) {
         "  gcode FILE --segments|--summary  read a G-code program\n"
         "  cutting identify|fit|forces   end-milling force model (seed 003)\n"
         "  bode SCENARIO.json --out DIR  exact loop analysis: frequency.json (margins, K_v), bode.csv\n"
+        "  autotune SCENARIO.json --axis A --out DIR  relay autotune: autotune.json (K_u, T_u, PID gains)\n"
         "  docs scenario                 print the scenario key reference (Markdown)\n"
         "  analyse|identify|export ...   recorded captures, plant fits, LinuxCNC gains (docs/captures.md)\n"
         "  --help, --version\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
     if (cmd == "cutting") return cmdCutting(args);
     if (cmd == "ballbar") return cmdBallbar(args);
     if (cmd == "bode") return cmdBode(args);
+    if (cmd == "autotune") return cmdAutotune(args);
     if (cmd == "docs") return cmdDocs(args);
     if (cmd == "analyse" || cmd == "identify" || cmd == "export") return cmdCapture(cmd, args);
     return fail("unknown command '" + cmd + "' (try --help)");

@@ -2,5 +2,5 @@
 # response measured on the simulator, relay autotune. docs/tuning.md.
 find_package(Eigen3 REQUIRED)
 contourlab_area(cl_frequency
-  SOURCES loop.cpp measure.cpp
+  SOURCES loop.cpp measure.cpp autotune.cpp
   DEPS cl_io cl_sim cl_control cl_plant cl_util)

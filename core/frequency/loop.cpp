@@ -338,14 +338,20 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
     const cplx L = m.open(x);
     return L.imag() / std::abs(L);
   };
-  double gm = kInf, wp = 0.0;
+  // A stable loop's gain margin is read at the phase crossovers where |L| < 1 (how far
+  // the gain may rise), the smallest; a PID's low-frequency crossing with |L| > 1 is
+  // a lower margin and not reported.
+  double gm = kInf, wp = 0.0, gmLow = -kInf, wpLow = 0.0;
   auto phaseCrossing = [&](double x) {
     const cplx L = m.open(x);
     if (L.real() >= 0) return;
     const double db = -20.0 * std::log10(std::abs(L));
-    if (db < gm) {
+    if (db >= 0 && db < gm) {
       gm = db;
       wp = x;
+    } else if (db < 0 && db > gmLow) {
+      gmLow = db;
+      wpLow = x;
     }
   };
   {
@@ -357,6 +363,12 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
       fa = fb;
     }
     phaseCrossing(wn);
+  }
+  // An unstable loop: the margin is the (negative) gain change that would reach the
+  // -1 point, read at the crossing nearest to 0 dB with |L| > 1.
+  if ((!g.stable || !std::isfinite(gm)) && std::isfinite(gmLow)) {
+    gm = gmLow;
+    wp = wpLow;
   }
   g.gain_margin_db = gm;
   r.phase_crossover_hz = wp * toHz;
