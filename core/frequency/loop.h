@@ -70,7 +70,8 @@ LoopModel loopModel(const Scenario& s, int index, const JsonNode* axes = nullptr
 
 struct AxisMargins {
   double phase_margin_deg = 0;  // at the gain crossover (the smallest if several)
-  double gain_margin_db = 0;    // at the phase crossover with |L| < 1 (the smallest); +inf if none
+  double gain_margin_db = 0;    // stable: at the phase crossover with |L| < 1 (smallest), +inf if
+                                // none; unstable: negative, at the crossing with |L| > 1 nearest 0 dB
   double crossover_hz = 0;      // gain crossover |L| = 1; 0 if none
   double bandwidth_hz = 0;      // first |T| = -3 dB; Nyquist frequency if |T| stays above
   double kv_per_s = 0;          // velocity gain lim (z-1)/T L(z) (1/s); +inf for a type-2 loop
