@@ -48,8 +48,32 @@ const ModelDesc* controllerDesc(const std::string& type) {
 
 double LoopModel::nyquistRad() const { return kPi / T; }
 
+void LoopModel::prepare() {
+  // Faddeev-LeVerrier: det(zI - phi) = sum_k d_k z^{n-k} (d_0 = 1) and
+  // adj(zI - phi) = sum_{k=1..n} M_k z^{n-k}, M_1 = I, M_k = phi M_{k-1} + d_{k-1} I,
+  // d_k = -tr(phi M_k) / k.
+  const Eigen::Index n = phi.rows();
+  den = Eigen::VectorXd::Zero(n + 1);
+  num = Eigen::VectorXd::Zero(n + 1);
+  den(0) = 1.0;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n);
+  for (Eigen::Index k = 1; k <= n; ++k) {
+    if (k > 1) M = phi * M + den(k - 1) * Eigen::MatrixXd::Identity(n, n);
+    den(k) = -(phi * M).trace() / static_cast<double>(k);
+    num(k) = (c * M * gamma.col(0))(0);  // coefficient of z^{n-k}
+  }
+}
+
 cplx LoopModel::plant(double w) const {
   const cplx z = std::polar(1.0, w * T);
+  if (den.size() > 0) {
+    cplx a = num(0), b = den(0);
+    for (Eigen::Index k = 1; k < den.size(); ++k) {
+      a = a * z + num(k);
+      b = b * z + den(k);
+    }
+    return a / b;
+  }
   Eigen::MatrixXcd M = -phi.cast<cplx>();
   M.diagonal().array() += z;
   const Eigen::VectorXcd x = M.partialPivLu().solve(gamma.col(0).cast<cplx>());
@@ -194,6 +218,7 @@ LoopModel loopModel(const Scenario& s, int index, const JsonNode* axes) {
   m.gamma = d.gamma;
   m.c = Eigen::RowVectorXd::Zero(A.rows());
   m.c(0) = 1.0;
+  m.prepare();
 
   const ModelDesc* cd = controllerDesc(spec.controller.type);
   if (!cd) {
@@ -282,12 +307,13 @@ double goldenMax(F&& f, double a, double b) {
   return std::max(fc, fd);
 }
 
-template <class F>
-double peakOver(const std::vector<double>& w, F&& f) {
+// The peak of f over the grid (fg(i) = f(w[i]) without recomputing), refined locally.
+template <class F, class G>
+double peakOver(const std::vector<double>& w, F&& f, G&& fg) {
   std::size_t best = 0;
   double fb = -kInf;
   for (std::size_t i = 0; i < w.size(); ++i) {
-    const double v = f(w[i]);
+    const double v = fg(i);
     if (v > fb) {
       fb = v;
       best = i;
@@ -311,13 +337,17 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
   const double wn = m.nyquistRad();
   const double toHz = 1.0 / (2.0 * kPi);
 
+  // L on the bracketing grid once; every sign change is then refined on the exact L.
+  std::vector<cplx> Lg(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) Lg[i] = m.open(w[i]);
+
   // Gain crossovers: log|L| = 0. The phase margin is the smallest over them.
   auto logMag = [&](double x) { return std::log(std::abs(m.open(x))); };
   double pm = kInf, wc = 0.0;
   {
-    double fa = logMag(w[0]);
+    double fa = std::log(std::abs(Lg[0]));
     for (std::size_t i = 1; i < w.size(); ++i) {
-      const double fb = logMag(w[i]);
+      const double fb = std::log(std::abs(Lg[i]));
       if ((fa > 0) != (fb > 0) || fb == 0.0) {
         const double x = refine(logMag, w[i - 1], w[i], fa, fb);
         const double p = wrapDeg(180.0 + std::arg(m.open(x)) * 180.0 / kPi);
@@ -356,9 +386,10 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
   };
   {
     // Interior crossings (the Nyquist point itself, where L is real, is taken apart).
-    double fa = sinArg(w[0]);
+    auto sinArgG = [&](std::size_t i) { return Lg[i].imag() / std::abs(Lg[i]); };
+    double fa = sinArgG(0);
     for (std::size_t i = 1; i + 1 < w.size(); ++i) {
-      const double fb = sinArg(w[i]);
+      const double fb = sinArgG(i);
       if ((fa > 0) != (fb > 0) || fb == 0.0) phaseCrossing(refine(sinArg, w[i - 1], w[i], fa, fb));
       fa = fb;
     }
@@ -377,10 +408,11 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
   auto t3 = [&](double x) { return std::norm(m.closed(x)) - 0.5; };
   g.bandwidth_hz = wn * toHz;
   {
-    double fa = t3(w[0]);
+    auto t3G = [&](std::size_t i) { return std::norm(Lg[i] / (1.0 + Lg[i])) - 0.5; };
+    double fa = t3G(0);
     if (fa <= 0) g.bandwidth_hz = 0.0;
     for (std::size_t i = 1; i < w.size() && fa > 0; ++i) {
-      const double fb = t3(w[i]);
+      const double fb = t3G(i);
       if (fb <= 0) {
         g.bandwidth_hz = refine(t3, w[i - 1], w[i], fa, fb) * toHz;
         break;
@@ -399,8 +431,11 @@ AxisAnalysis analyseAxis(const LoopModel& m, double feed) {
   const cplx e0 = m.followingError(w0) / cplx(0.0, w0);
   r.following_error_mm = g.stable ? e0.real() * feed : kInf;
 
-  r.peak_sensitivity_db = 20.0 * std::log10(peakOver(w, [&](double x) { return std::abs(m.sensitivity(x)); }));
-  r.peak_closed_db = 20.0 * std::log10(peakOver(w, [&](double x) { return std::abs(m.closed(x)); }));
+  r.peak_sensitivity_db = 20.0 * std::log10(peakOver(
+      w, [&](double x) { return std::abs(m.sensitivity(x)); }, [&](std::size_t i) { return 1.0 / std::abs(1.0 + Lg[i]); }));
+  r.peak_closed_db = 20.0 * std::log10(peakOver(
+      w, [&](double x) { return std::abs(m.closed(x)); },
+      [&](std::size_t i) { return std::abs(Lg[i] / (1.0 + Lg[i])); }));
   if (!g.stable) addNote(g.notes, "closed loop unstable");
   return r;
 }

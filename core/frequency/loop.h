@@ -49,6 +49,11 @@ struct LoopModel {
   // Plant velocity per unit input in steady state (mm/s per u); 0 if none.
   double plantVelocityGain = 0;
   std::string notes;  // what the linear model ignores
+  // G(z) = num(z) / den(z), coefficients from the highest power down (Faddeev-LeVerrier
+  // on phi; filled by prepare(), which loopModel() calls; call it again after changing
+  // phi, gamma or c). Empty: plant() solves (zI - phi) x = gamma instead.
+  Eigen::VectorXd num, den;
+  void prepare();
 
   // Responses at angular frequency w (rad/s), z = e^{j w T}, 0 < w <= pi/T.
   cplx plant(double w) const;       // G
