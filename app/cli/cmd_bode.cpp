@@ -1,14 +1,20 @@
-// contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F] [--quiet]
+// contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F]
+//                    [--measured prbs|chirp [--amplitude U]] [--quiet]
 // The exact discrete loop of every axis (core/frequency/loop.h): DIR/frequency.json
 // (margins, crossover, bandwidth, K_v and more keys) and DIR/bode.csv (SPEC section 10,
-// docs/tuning.md "Frequency analysis"). Prints a table of the margins.
+// docs/tuning.md "Frequency analysis"). Prints a table of the margins. --measured also
+// measures every axis on the nonlinear simulator (core/frequency/measure.h) and writes
+// DIR/measured.csv.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "commands.h"
 #include "frequency/loop.h"
+#include "frequency/measure.h"
 #include "io/scenario_io.h"
 #include "util/error.h"
 
@@ -34,12 +40,37 @@ double numberArg(const ParsedArgs& pa, const std::string& opt, double fallback, 
 }
 
 
+// One axis measured with a periodic excitation: 4 periods, the first dropped.
+freq::LoopResponse measureAxis(const Scenario& s, int a, const std::string& kind, double amp, const SourceLoc& where) {
+  const double T = s.T();
+  std::vector<double> w;
+  std::size_t period = 0;
+  if (kind == "prbs") {
+    w = freq::prbsExcitation(12, 4, amp);
+    period = 4095;
+  } else {
+    period = 4096;
+    w = freq::chirpExcitation(period, 4, T, 1.0 / (period * T), 0.45 / T, amp);
+  }
+  const freq::AxisRecording rec = freq::runExcitedAxis(s, a, w);
+  for (double y : rec.y)
+    if (!std::isfinite(y) || std::abs(y) > 1e6)
+      throw InputError(where, "axis " + s.axes[static_cast<std::size_t>(a)].name +
+                                  " diverges under the excitation: its loop is unstable");
+  freq::WelchOptions opt;
+  opt.segment = period;
+  opt.skip = period;
+  return freq::estimateLoop(rec.w, rec.uc, rec.u, T, opt);
+}
+
 }  // namespace
 
 int cmdBode(const Args& args) {
-  ParsedArgs pa = parseArgs(args, {{"--out", true}, {"--points", true}, {"--f-min-hz", true}, {"--quiet", false}});
+  ParsedArgs pa = parseArgs(args, {{"--out", true}, {"--points", true}, {"--f-min-hz", true}, {"--quiet", false},
+                                         {"--measured", true}, {"--amplitude", true}});
   if (pa.positional.size() != 1)
-    return fail("usage: contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F] [--quiet]");
+    return fail("usage: contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F] "
+                "[--measured prbs|chirp [--amplitude U]] [--quiet]");
   if (!pa.has("--out")) return fail("bode: --out DIR is required");
   checkOutputFolder(pa.value("--out"));
   const int points = static_cast<int>(numberArg(pa, "--points", 400, 2, 100000));
@@ -53,7 +84,38 @@ int cmdBode(const Args& args) {
   const double fMin = numberArg(pa, "--f-min-hz", 0.1, 1e-9, nyq);
   if (!(fMin < nyq)) throw argError("--f-min-hz", "must be below the Nyquist frequency " + fmt(nyq, "%g") + " Hz");
   const std::vector<double> grid = freq::logGridHz(fMin, nyq, points);
-  const Json j = freq::frequencyJson(r);
+  Json j = freq::frequencyJson(r);
+  const std::string measured = pa.value("--measured");
+  if (pa.has("--measured") && measured != "prbs" && measured != "chirp")
+    throw argError("--measured", "unknown excitation '" + measured + "': expected prbs or chirp");
+  if (pa.has("--amplitude") && !pa.has("--measured")) throw argError("--amplitude", "needs --measured");
+  const double amp = numberArg(pa, "--amplitude", 1.0, 1e-12, 1e12);
+  std::vector<freq::LoopResponse> meas;
+  if (pa.has("--measured")) {
+    for (int a = 0; a < ls.scenario.naxes(); ++a)
+      meas.push_back(measureAxis(ls.scenario, a, measured, amp, axes.at(ls.scenario.axes[static_cast<std::size_t>(a)].name).keyLoc()));
+    // How far the measurement is from the linear model, and how linear it was.
+    for (std::size_t a = 0; a < meas.size(); ++a) {
+      const auto& m = meas[a];
+      double worstMag = 0, worstDeg = 0, coh = 0;
+      const double pmax = *std::max_element(m.power.begin(), m.power.end());
+      std::size_t used = 0;
+      for (std::size_t k = 0; k < m.fHz.size(); ++k) {
+        if (m.power[k] < 1e-4 * pmax) continue;  // not excited (the chirp's band ends at 0.45 / T)
+        ++used;
+        const auto e = r.loops[a].open(2 * std::numbers::pi * m.fHz[k]);
+        worstMag = std::max(worstMag, std::abs(std::abs(m.L[k]) / std::abs(e) - 1.0));
+        worstDeg = std::max(worstDeg, std::abs(std::arg(m.L[k] / e)) * 180.0 / std::numbers::pi);
+        coh += m.coherence[k];
+      }
+      Json& ja = j["axes"][r.loops[a].axis];
+      ja["measured_excitation"] = measured;
+      ja["measured_amplitude"] = amp;
+      ja["measured_max_L_error"] = worstMag;
+      ja["measured_max_L_error_deg"] = worstDeg;
+      ja["measured_mean_coherence"] = used ? coh / static_cast<double>(used) : 0.0;
+    }
+  }
   writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
     std::ofstream f(dir / "frequency.json");
     f << j.dump(2) << "\n";
@@ -61,6 +123,24 @@ int cmdBode(const Args& args) {
     std::ofstream c(dir / "bode.csv");
     c << freq::bodeCsv(r, grid);
     if (!c) throw InputError({pa.value("--out"), 0, 0}, "cannot write bode.csv");
+    if (!meas.empty()) {
+      std::ofstream mc(dir / "measured.csv");
+      mc.precision(9);
+      mc << "f_hz";
+      for (const auto& l : r.loops)
+        mc << ',' << l.axis << "_L_db," << l.axis << "_L_deg," << l.axis << "_T_db," << l.axis << "_T_deg," << l.axis
+           << "_coherence";
+      mc << '\n';
+      for (std::size_t k = 0; k < meas[0].fHz.size(); ++k) {
+        mc << meas[0].fHz[k];
+        for (const auto& m : meas)
+          mc << ',' << 20.0 * std::log10(std::abs(m.L[k])) << ',' << std::arg(m.L[k]) * 180.0 / std::numbers::pi << ','
+             << 20.0 * std::log10(std::abs(m.Tc[k])) << ',' << std::arg(m.Tc[k]) * 180.0 / std::numbers::pi << ','
+             << m.coherence[k];
+        mc << '\n';
+      }
+      if (!mc) throw InputError({pa.value("--out"), 0, 0}, "cannot write measured.csv");
+    }
   });
   if (!pa.has("--quiet")) {
     std::cout << "axis  PM deg   GM dB   crossover Hz  bandwidth Hz  Kv 1/s    following mm  stable\n";
@@ -84,6 +164,13 @@ int cmdBode(const Args& args) {
     }
     for (std::size_t i = 0; i < r.axes.size(); ++i)
       if (!r.axes[i].m.notes.empty()) std::cout << r.loops[i].axis << ": " << r.axes[i].m.notes << "\n";
+    for (std::size_t i = 0; i < meas.size(); ++i) {
+      const Json& ja = j["axes"][r.loops[i].axis];
+      std::cout << r.loops[i].axis << " measured (" << measured << ", amplitude " << fmt(amp, "%g")
+                << "): L within " << fmt(100.0 * ja["measured_max_L_error"].get<double>(), "%.3g") << " % and "
+                << fmt(ja["measured_max_L_error_deg"].get<double>(), "%.3g") << " deg of the linear model, mean coherence "
+                << fmt(ja["measured_mean_coherence"].get<double>(), "%.4f") << "\n";
+    }
   }
   return 0;
 }

@@ -33,3 +33,18 @@ contourlab_cli_golden(NAME bode.no_viscous ARGS bode ${c}/no_viscous.json --out 
 contourlab_cli_golden(NAME bode.no_out ARGS bode ${c}/type1_p.json EXIT 2 STDERR golden/no_out.err)
 contourlab_cli_golden(NAME bode.bad_points ARGS bode ${c}/type1_p.json --out @OUT@/res --points 1 EXIT 2
   STDERR golden/bad_points.err ABSENT res)
+
+# --measured: every axis excited by a periodic PRBS on the nonlinear simulator; on this
+# linear plant the measured L is the exact one (bound 1 % / 1 degree), coherence 1.
+contourlab_cli_golden(NAME bode.measured_prbs ARGS bode ${c}/type1_p.json --out @OUT@ --measured prbs --quiet
+  STDOUT golden/empty.txt
+  VALUES "frequency.json|/axes/x/measured_max_L_error|0|0.01"
+         "frequency.json|/axes/x/measured_max_L_error_deg|0|1"
+         "frequency.json|/axes/y/measured_max_L_error|0|0.01"
+         "frequency.json|/axes/y/measured_mean_coherence|1|0.001")
+contourlab_cli_golden(NAME bode.measured_chirp ARGS bode ${c}/type1_p.json --out @OUT@ --measured chirp --quiet
+  STDOUT golden/empty.txt
+  VALUES "frequency.json|/axes/x/measured_max_L_error|0|0.01"
+         "frequency.json|/axes/y/measured_max_L_error_deg|0|1")
+contourlab_cli_golden(NAME bode.measured_bad ARGS bode ${c}/type1_p.json --out @OUT@/res --measured sine EXIT 2
+  STDERR golden/measured_bad.err ABSENT res)
