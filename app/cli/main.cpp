@@ -62,6 +62,12 @@ const Command kCommands[] = {
      "linuxcnc json", "--axis=x|y|z --output=velocity|drive --units=mm|inch", cl::cli::cmdCapture},
     {"ballbar", "SCENARIO_OR_CAPTURE.json --out DIR", "circular test: ballbar.json with the ISO 230-4 figures", "",
      "--out=DIR --quiet", [](const std::string&, const Args& a) { return cl::cli::cmdBallbar(a); }},
+    {"bode", "SCENARIO.json --out DIR", "exact loop analysis per axis: frequency.json (margins, K_v), bode.csv", "",
+     "--out=DIR --points=N --f-min-hz=N --measured=prbs|chirp --amplitude=N --quiet",
+     [](const std::string&, const Args& a) { return cl::cli::cmdBode(a); }},
+    {"autotune", "SCENARIO.json --axis x|y|z --out DIR", "relay autotune of one axis: autotune.json (K_u, T_u, PID gains)", "",
+     "--out=DIR --axis=x|y|z --rule=zn|tl|no_overshoot --relay=N --hysteresis=N --max-time=N --quiet",
+     [](const std::string&, const Args& a) { return cl::cli::cmdAutotune(a); }},
     {"docs", "scenario", "print the scenario key reference (Markdown)", "scenario", "",
      [](const std::string&, const Args& a) { return cl::cli::cmdDocs(a); }},
 };
