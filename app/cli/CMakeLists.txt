@@ -8,6 +8,7 @@ add_executable(contourlab-cli
   cmd_cutting.cpp
   cmd_analyse.cpp cmd_identify.cpp cmd_export.cpp
   cmd_ballbar.cpp
+  cmd_tune.cpp
 )
 target_link_libraries(contourlab-cli PRIVATE contourlab_core)
 contourlab_warnings(contourlab-cli)

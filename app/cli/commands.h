@@ -10,6 +10,7 @@ int cmdStudy(const Args& args);    // study STUDY.json --out DIR
 int cmdGcode(const Args& args);    // gcode FILE --segments | --summary
 int cmdCutting(const Args& args);  // cutting identify|fit|forces ...
 int cmdBallbar(const Args& args);  // ballbar SCENARIO.json --out DIR
+int cmdTune(const Args& args);     // tune TUNE.json --out DIR (cmd_tune.cpp)
 int cmdDocs(const Args& args);     // docs scenario (prints docs/scenario.md)
 int cmdCapture(const std::string& cmd, const Args& args);  // analyse | identify | export (cmd_analyse.cpp)
 

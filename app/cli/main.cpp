@@ -18,6 +18,7 @@ void usage(std::ostream& os) {
   os << "usage: contourlab-cli COMMAND ...\n"
         "  run SCENARIO.json --out DIR   simulate; writes DIR/metrics.json and DIR/trace.csv\n"
         "  study STUDY.json --out DIR    run a matrix of scenarios; writes metrics tables\n"
+        "  tune TUNE.json --out DIR      optimise gains on the contour error of a tuning set (docs/tuning.md)\n"
         "  gcode FILE --segments|--summary  read a G-code program\n"
         "  cutting identify|fit|forces   end-milling force model (seed 003)\n"
         "  docs scenario                 print the scenario key reference (Markdown)\n"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     if (cmd == "gcode") return cmdGcode(args);
     if (cmd == "cutting") return cmdCutting(args);
     if (cmd == "ballbar") return cmdBallbar(args);
+    if (cmd == "tune") return cmdTune(args);
     if (cmd == "docs") return cmdDocs(args);
     if (cmd == "analyse" || cmd == "identify" || cmd == "export") return cmdCapture(cmd, args);
     return fail("unknown command '" + cmd + "' (try --help)");
