@@ -14,6 +14,7 @@ namespace cl::tune {
 // are set into the copies in place, so an evaluation copies nothing.
 struct Evaluator::Slot {
   std::vector<Scenario> set;
+  std::vector<FiguresCache> figures;  // one per scenario
   SimWorkspace ws;
 };
 
@@ -31,6 +32,7 @@ struct Evaluator::SlotPool {
     }
     auto s = std::make_unique<Slot>();
     s->set = set;
+    s->figures.resize(set.size());
     return s;
   }
   void give(std::unique_ptr<Slot> s) {
@@ -62,11 +64,13 @@ Evaluator::Evaluator(const TuneSpec& spec, int threads) : spec_(spec), slots_(st
     s.compareEstimators.clear();  // metrics only: nothing stored per sample
     runnable_.push_back(std::move(s));
   }
+  const TuneConstraints& c = spec.constraints;
+  constraintsNeedFigures_ = c.phaseMarginDeg || c.gainMarginDb || c.matchAxes;
 }
 
 Evaluator::~Evaluator() = default;
 
-ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* values) const {
+ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* values, bool figures) const {
   std::unique_ptr<Slot> slot = slots_->take(runnable_);
   Scenario& s = slot->set[j];
   if (values) {
@@ -87,7 +91,7 @@ ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* valu
     SimResult r = simulate(s, *spec_.scenarios[j].loaded.path, opt, slot->ws);
     out.contour = r.metrics.contour;
     for (int a = 0; a < 3; ++a) out.effortPeak[a] = r.metrics.effortPeak[a];
-    out.axes = axisFigures(s);
+    if (figures) out.axes = slot->figures[j].get(s);
   } catch (const UnstableError& e) {
     out.status = "unstable";
     out.message = e.what();
@@ -103,21 +107,24 @@ ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* valu
   return out;
 }
 
-Evaluation Evaluator::evaluate(const std::vector<double>& values, bool parallel) const { return run(&values, parallel); }
-Evaluation Evaluator::evaluateAsWritten() const { return run(nullptr, true); }
+Evaluation Evaluator::evaluate(const std::vector<double>& values, bool parallel, bool figures) const {
+  return run(&values, parallel, figures);
+}
+Evaluation Evaluator::evaluateAsWritten() const { return run(nullptr, true, true); }
 
-Evaluation Evaluator::run(const std::vector<double>* values, bool parallel) const {
+Evaluation Evaluator::run(const std::vector<double>* values, bool parallel, bool figures) const {
+  figures = figures || constraintsNeedFigures_;
   const std::size_t n = runnable_.size();
   Evaluation ev;
   if (values) ev.values = *values;
   ev.scenarios.resize(n);
   const std::size_t nThreads = parallel ? std::min<std::size_t>(static_cast<std::size_t>(threads_), n) : 1;
   if (nThreads <= 1) {
-    for (std::size_t j = 0; j < n; ++j) ev.scenarios[j] = runOne(j, values);
+    for (std::size_t j = 0; j < n; ++j) ev.scenarios[j] = runOne(j, values, figures);
   } else {
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (std::size_t j = next.fetch_add(1); j < n; j = next.fetch_add(1)) ev.scenarios[j] = runOne(j, values);
+      for (std::size_t j = next.fetch_add(1); j < n; j = next.fetch_add(1)) ev.scenarios[j] = runOne(j, values, figures);
     };
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < nThreads; ++t) pool.emplace_back(worker);
@@ -125,6 +132,7 @@ Evaluation Evaluator::run(const std::vector<double>* values, bool parallel) cons
     for (auto& t : pool) t.join();
   }
   if (cancel_ && cancel_->load()) throw Cancelled();
+  ev.figures = figures;
 
   // Sums in scenario order (independent of the threads).
   for (const auto& o : ev.scenarios) {
@@ -147,13 +155,17 @@ Evaluation Evaluator::run(const std::vector<double>* values, bool parallel) cons
   if (c.phaseMarginDeg) {
     ev.violations.push_back(ev.failed ? 1.0 : worst([&](std::size_t j, int a) {
       const AxisFigures& f = ev.scenarios[j].axes[a];
-      return f.hasMargins ? (*c.phaseMarginDeg - f.phaseMarginDeg) / *c.phaseMarginDeg : 1.0;
+      if (!f.hasMargins) return 1.0;
+      const double v = (*c.phaseMarginDeg - f.phaseMarginDeg) / *c.phaseMarginDeg;
+      return f.stable ? v : std::max(v, 1.0);  // an unstable loop's margins do not count
     }));
   }
   if (c.gainMarginDb) {
     ev.violations.push_back(ev.failed ? 1.0 : worst([&](std::size_t j, int a) {
       const AxisFigures& f = ev.scenarios[j].axes[a];
-      return f.hasMargins ? (*c.gainMarginDb - f.gainMarginDb) / *c.gainMarginDb : 1.0;
+      if (!f.hasMargins) return 1.0;
+      const double v = (*c.gainMarginDb - f.gainMarginDb) / *c.gainMarginDb;
+      return f.stable ? v : std::max(v, 1.0);
     }));
   }
   if (c.effortPeak) {

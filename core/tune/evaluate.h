@@ -22,7 +22,7 @@ struct ScenarioOutcome {
   std::string message;
   ErrorStats contour;
   double effortPeak[3] = {0, 0, 0};
-  std::vector<AxisFigures> axes;
+  std::vector<AxisFigures> axes;  // empty when not computed
 };
 
 struct Evaluation {
@@ -33,6 +33,7 @@ struct Evaluation {
   std::vector<double> violations;  // one per TuneConstraints::names(), <= 0 met (relative)
   bool feasible = true;
   std::vector<ScenarioOutcome> scenarios;
+  bool figures = false;  // the loop figures were computed
   double totalViolation() const;
 };
 
@@ -46,8 +47,10 @@ class Evaluator {
 
   // The set with these values (natural units, in variable order); `parallel`
   // false runs the set on the calling thread (the optimiser's starts run in parallel).
-  Evaluation evaluate(const std::vector<double>& values, bool parallel = true) const;
-  // The set as its files are written.
+  // The loop figures (margins, K_v) are computed when a constraint needs them or
+  // when `figures` is true (for the report).
+  Evaluation evaluate(const std::vector<double>& values, bool parallel = true, bool figures = false) const;
+  // The set as its files are written (with the loop figures).
   Evaluation evaluateAsWritten() const;
 
   // The objective of a failed evaluation: 10x the objective as written (the
@@ -59,8 +62,9 @@ class Evaluator {
 
  private:
   struct Slot;
-  Evaluation run(const std::vector<double>* values, bool parallel) const;
-  ScenarioOutcome runOne(std::size_t j, const std::vector<double>* values) const;
+  Evaluation run(const std::vector<double>* values, bool parallel, bool figures) const;
+  ScenarioOutcome runOne(std::size_t j, const std::vector<double>* values, bool figures) const;
+  bool constraintsNeedFigures_ = false;
   const TuneSpec& spec_;
   int threads_ = 1;
   double penaltyBase_ = 1.0;

@@ -1,24 +1,53 @@
-// Until the frequency area's axisMargins() is merged, K_v comes from the closed
-// form of a type-1 drive under P / PD control: K_v = kp K (seed 001 eq 2), and the
-// margins are not available.
 #include "tune/loop_figures.h"
+
+#include <cmath>
+
+#include "frequency/loop.h"
+#include "util/error.h"
 
 namespace cl::tune {
 
-bool marginsAvailable() { return false; }
+bool marginsAvailable() { return true; }
+
+AxisFigures axisFigures(const Scenario& s, int a) {
+  AxisFigures f;
+  f.axis = s.axes[a].name;
+  {
+    try {
+      const freq::AxisMargins m = freq::margins(freq::loopModel(s, a));
+      f.hasMargins = true;
+      f.stable = m.stable;
+      f.phaseMarginDeg = m.phase_margin_deg;
+      f.gainMarginDb = m.gain_margin_db;
+      f.hasKv = std::isfinite(m.kv_per_s);
+      f.kvPerS = m.kv_per_s;
+    } catch (const InputError&) {
+      // No linear model of this axis: the flags stay false.
+    }
+  }
+  return f;
+}
 
 std::vector<AxisFigures> axisFigures(const Scenario& s) {
   std::vector<AxisFigures> out;
-  for (const AxisSpec& a : s.axes) {
-    AxisFigures f;
-    f.axis = a.name;
-    const bool type1 = a.plant.type == "type1";
-    const double ki = a.controller.values.get("ki", 0.0);
-    if (type1 && ki == 0.0) {
-      f.hasKv = true;
-      f.kvPerS = a.controller.values.get("kp", 0.0) * a.plant.values.get("gain_per_s");  // seed 001 eq 2
+  for (int a = 0; a < s.naxes(); ++a) out.push_back(axisFigures(s, a));
+  return out;
+}
+
+std::vector<AxisFigures> FiguresCache::get(const Scenario& s) {
+  if (entries_.size() != s.axes.size()) entries_.assign(s.axes.size(), Entry{});
+  std::vector<AxisFigures> out;
+  for (int a = 0; a < s.naxes(); ++a) {
+    Entry& e = entries_[a];
+    const AxisSpec& ax = s.axes[a];
+    if (!e.valid || e.T != s.T() || !(e.plant == ax.plant) || !(e.controller == ax.controller)) {
+      e.figures = axisFigures(s, a);
+      e.T = s.T();
+      e.plant = ax.plant;
+      e.controller = ax.controller;
+      e.valid = true;
     }
-    out.push_back(f);
+    out.push_back(e.figures);
   }
   return out;
 }

@@ -230,6 +230,9 @@ TuneResult runTune(const TuneSpec& spec, const TuneOptions& opt) {
   }
   res.evaluations = static_cast<int>(res.history.size());
   if (!have) res.best = res.before;  // no evaluation at all (cannot happen with a budget >= 1)
+  // The same point again with the loop figures for the report (a run is
+  // deterministic, so the figures are those of the chosen evaluation).
+  if (!res.best.figures && !res.best.values.empty()) res.best = ev.evaluate(res.best.values, true, true);
   res.feasible = res.best.feasible;
   return res;
 }

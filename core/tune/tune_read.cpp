@@ -38,7 +38,7 @@ std::vector<TuneScenario> readScenarios(const JsonNode& root, const std::string&
 
 void checkBound(const JsonNode& n, double v, const TuneVariable& var, const ParamTarget& t, const std::string& file) {
   if (!t.desc->inRange(v))
-    n.fail(std::string(n.pointer().ends_with("min") ? "min" : "max") + " " + sim::roughNumber(v) + " of " + var.key +
+    n.fail(std::string(n.pointer().ends_with("min") ? "min" : "max") + " " + sim::roughNumber(v, 6) + " of " + var.key +
            " is outside the parameter's range " + t.desc->rangeText() + " (in " + file + ")");
 }
 
@@ -180,13 +180,11 @@ TuneSpec readTune(const JsonDoc& doc) {
 
   spec.objective = readChoice(root.at("objective"), kObjectives, "objective");
   if (root.has("constraints")) readConstraints(root.at("constraints"), spec);
-  spec.algorithm = spec.constraints.any() ? Algorithm::Cobyla : Algorithm::Bobyqa;
+  spec.algorithm = spec.constraints.any() ? Algorithm::Cobyla : Algorithm::Bobyqa;  // COBYLA takes constraints
   if (root.has("algorithm")) {
     spec.algorithm = readChoice(root.at("algorithm"), kAlgorithms, "algorithm");
     spec.algorithmLoc = root.at("algorithm").loc();
   }
-  if (spec.algorithm == Algorithm::Bobyqa && spec.variables.size() < 2)
-    root.at("variables").fail("bobyqa needs at least 2 variables (use neldermead or cobyla for one)");
   if (root.has("max_evaluations")) {
     JsonNode n = root.at("max_evaluations");
     const long long m = n.integer();

@@ -119,6 +119,14 @@ std::string summaryText(const TuneSpec& spec, const TuneResult& r) {
   os << "  before: " << (r.before.failed ? std::string("failed") : g(r.before.objective)) << "\n";
   os << "  after:  " << g(r.best.objective) << (r.feasible ? "" : "  (infeasible: no point met the constraints)")
      << "\n";
+  const auto& b0 = r.before.scenarios.front().axes;
+  const auto& a0 = r.best.scenarios.front().axes;
+  for (std::size_t a = 0; a < a0.size() && a < b0.size(); ++a) {
+    if (!a0[a].hasMargins || !b0[a].hasMargins) continue;
+    os << "  axis " << a0[a].axis << ": phase margin " << g(b0[a].phaseMarginDeg) << " -> " << g(a0[a].phaseMarginDeg)
+       << " deg, gain margin " << g(b0[a].gainMarginDb) << " -> " << g(a0[a].gainMarginDb) << " dB, K_v "
+       << g(b0[a].kvPerS) << " -> " << g(a0[a].kvPerS) << " 1/s\n";
+  }
   for (std::size_t i = 0; i < spec.variables.size(); ++i)
     os << "  " << spec.variables[i].key << " = " << g(r.best.values.empty() ? r.start[i] : r.best.values[i])
        << "  (start " << g(r.start[i]) << ")\n";
