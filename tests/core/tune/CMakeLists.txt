@@ -1,0 +1,3 @@
+contourlab_core_test(test_tune
+  SOURCES test_tune_read.cpp test_tune_eval.cpp test_tune_acceptance.cpp
+  LIBS cl_tune)
