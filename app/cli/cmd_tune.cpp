@@ -34,7 +34,8 @@ InputError infeasibleError(const tune::TuneSpec& spec, const tune::TuneResult& r
                                         ": no evaluated point meets the constraints (least-infeasible point: "
                                         "relative violation " +
                                         sim::roughNumber(r.best.totalViolation(), 3) + ")";
-  return InputError(loc, msg + "; the least-infeasible point is in " + out + " (feasible: false)");
+  (void)out;
+  return InputError(loc, msg + "; result.json and tuned.json hold the least-infeasible point (feasible: false)");
 }
 
 }  // namespace
