@@ -140,7 +140,7 @@ struct StartRun {
     try {
       const nlopt::result r = o.optimize(z, f);
       if (r == nlopt::MAXEVAL_REACHED) note = "evaluation budget used up";
-      else if (r == nlopt::XTOL_REACHED) note = "converged (x tolerance)";
+      else if (r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS) note = "converged";
       else note = "stopped (NLopt result " + std::to_string(static_cast<int>(r)) + ")";
     } catch (const nlopt::forced_stop&) {
       note = "stopped";

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
+#include <filesystem>
+
 #include "tune/tune.h"
 #include "tune_test_util.h"
 
@@ -131,6 +133,16 @@ TEST(TuneRead, ConstraintsAreChecked) {
   EXPECT_EQ(spec.algorithm, Algorithm::Cobyla);  // the default with constraints
   EXPECT_EQ(spec.constraints.names(), (std::vector<std::string>{"phase_margin_deg", "effort_peak", "match_axes"}));
   EXPECT_DOUBLE_EQ(*spec.constraints.matchAxes, 0.01);
+}
+
+TEST(TuneRead, TheShippedExamplesRead) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(CONTOURLAB_SOURCE_DIR) + "/resources/tuning")) {
+    if (!e.path().string().ends_with(".tune.json")) continue;
+    EXPECT_NO_THROW(readTuneFile(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 4);
 }
 
 }  // namespace
