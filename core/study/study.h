@@ -14,6 +14,7 @@
 #include "geometry/curve.h"
 #include "io/scenario_io.h"
 #include "sim/scenario.h"
+#include "study/ranks.h"
 #include "util/json_doc.h"
 
 namespace cl::study {
@@ -87,6 +88,9 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(std::size_t done, std::size_t total)> progress;  // from worker threads
   double maxSamples = 1e8;  // per run (sim/run_budget.h); a case beyond it stops the study
+  // Several processes (MPI): each runs the cases it owns, then all exchange their
+  // results, so every rank returns the same table. Null: this process alone.
+  const Ranks* ranks = nullptr;
 };
 
 // Runs every case (each on its own thread of a pool); results in case order, so

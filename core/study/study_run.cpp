@@ -47,6 +47,45 @@ CaseResult runCase(const StudySpec& spec, const StudyCase& c, const RunOptions& 
   return r;
 }
 
+// Every rank sends its cases' results (or the error that stopped it) and takes the
+// others'; an error anywhere stops every rank (each names it).
+void exchangeResults(const Ranks& ranks, const std::vector<std::size_t>& mine, std::exception_ptr& error,
+                     std::vector<CaseResult>& results) {
+  Packer p;
+  std::string what;
+  if (error) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const std::exception& e) {
+      what = e.what();
+    }
+  }
+  p.str(what);
+  p.num(static_cast<double>(error ? 0 : mine.size()));
+  for (std::size_t k = 0; !error && k < mine.size(); ++k) {
+    const CaseResult& r = results[mine[k]];
+    p.num(static_cast<double>(mine[k]));
+    p.num(r.unstable ? 1 : 0);
+    p.str(r.message);
+    p.num(static_cast<double>(r.values.size()));
+    for (double v : r.values) p.num(v);
+  }
+  const std::vector<std::string> all = ranks.allGather(p.bytes());
+  for (int from = 0; from < static_cast<int>(all.size()); ++from) {
+    Unpacker u(all[from]);
+    const std::string err = u.str();
+    if (!err.empty() && !error) error = std::make_exception_ptr(InputError({}, "rank " + std::to_string(from) + ": " + err));
+    const auto count = static_cast<std::size_t>(u.num());
+    for (std::size_t k = 0; k < count; ++k) {
+      CaseResult& r = results[static_cast<std::size_t>(u.num())];
+      r.unstable = u.num() != 0;
+      r.message = u.str();
+      r.values.resize(static_cast<std::size_t>(u.num()));
+      for (double& v : r.values) v = u.num();
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<CaseResult> runStudy(const StudySpec& spec, const RunOptions& opt) {
@@ -56,6 +95,10 @@ std::vector<CaseResult> runStudy(const StudySpec& spec, const RunOptions& opt) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
 
+  const Ranks* ranks = opt.ranks && opt.ranks->size() > 1 ? opt.ranks : nullptr;
+  std::vector<std::size_t> mine;  // the cases this process runs
+  for (std::size_t i = 0; i < n; ++i)
+    if (!ranks || ranks->owns(i)) mine.push_back(i);
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex errMutex;
   std::exception_ptr firstError;
@@ -63,8 +106,9 @@ std::vector<CaseResult> runStudy(const StudySpec& spec, const RunOptions& opt) {
   auto worker = [&] {
     for (;;) {
       if (stop.load() || (opt.cancel && opt.cancel->load())) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= mine.size()) return;
+      const std::size_t i = mine[k];
       try {
         results[i] = runCase(spec, spec.cases[i], opt);
       } catch (...) {
@@ -82,6 +126,7 @@ std::vector<CaseResult> runStudy(const StudySpec& spec, const RunOptions& opt) {
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (ranks) exchangeResults(*ranks, mine, firstError, results);
   if (firstError) std::rethrow_exception(firstError);
   if (opt.cancel && opt.cancel->load()) throw Cancelled();
   return results;
