@@ -107,29 +107,84 @@ ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* valu
   return out;
 }
 
-Evaluation Evaluator::evaluate(const std::vector<double>& values, bool parallel, bool figures) const {
-  return run(&values, parallel, figures);
+Evaluation Evaluator::evaluate(const std::vector<double>& values, bool parallel, bool figures, bool distribute) const {
+  return run(&values, parallel, figures, distribute);
 }
-Evaluation Evaluator::evaluateAsWritten() const { return run(nullptr, true, true); }
+Evaluation Evaluator::evaluateAsWritten() const { return run(nullptr, true, true, true); }
 
-Evaluation Evaluator::run(const std::vector<double>* values, bool parallel, bool figures) const {
+namespace {
+
+void pack(Packer& p, const ScenarioOutcome& o) {
+  p.str(o.status);
+  p.str(o.message);
+  for (double v : {o.contour.peak, o.contour.mean, o.contour.rms, o.contour.ise}) p.num(v);
+  for (double v : o.effortPeak) p.num(v);
+  p.num(static_cast<double>(o.axes.size()));
+  for (const AxisFigures& f : o.axes) {
+    p.str(f.axis);
+    for (double v : {f.hasMargins ? 1.0 : 0.0, f.stable ? 1.0 : 0.0, f.phaseMarginDeg, f.gainMarginDb,
+                     f.hasKv ? 1.0 : 0.0, f.kvPerS})
+      p.num(v);
+  }
+}
+
+ScenarioOutcome unpack(Unpacker& u) {
+  ScenarioOutcome o;
+  o.status = u.str();
+  o.message = u.str();
+  o.contour.peak = u.num();
+  o.contour.mean = u.num();
+  o.contour.rms = u.num();
+  o.contour.ise = u.num();
+  for (double& v : o.effortPeak) v = u.num();
+  o.axes.resize(static_cast<std::size_t>(u.num()));
+  for (AxisFigures& f : o.axes) {
+    f.axis = u.str();
+    f.hasMargins = u.num() != 0;
+    f.stable = u.num() != 0;
+    f.phaseMarginDeg = u.num();
+    f.gainMarginDb = u.num();
+    f.hasKv = u.num() != 0;
+    f.kvPerS = u.num();
+  }
+  return o;
+}
+
+}  // namespace
+
+Evaluation Evaluator::run(const std::vector<double>* values, bool parallel, bool figures, bool distribute) const {
   figures = figures || constraintsNeedFigures_;
   const std::size_t n = runnable_.size();
   Evaluation ev;
   if (values) ev.values = *values;
   ev.scenarios.resize(n);
-  const std::size_t nThreads = parallel ? std::min<std::size_t>(static_cast<std::size_t>(threads_), n) : 1;
+  const Ranks* ranks = distribute ? ranks_ : nullptr;
+  std::vector<std::size_t> mine;  // the scenarios this process runs
+  for (std::size_t j = 0; j < n; ++j)
+    if (!ranks || ranks->owns(j)) mine.push_back(j);
+  const std::size_t m = mine.size();
+  const std::size_t nThreads = parallel ? std::min<std::size_t>(static_cast<std::size_t>(threads_), m) : 1;
   if (nThreads <= 1) {
-    for (std::size_t j = 0; j < n; ++j) ev.scenarios[j] = runOne(j, values, figures);
+    for (std::size_t j : mine) ev.scenarios[j] = runOne(j, values, figures);
   } else {
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (std::size_t j = next.fetch_add(1); j < n; j = next.fetch_add(1)) ev.scenarios[j] = runOne(j, values, figures);
+      for (std::size_t k = next.fetch_add(1); k < m; k = next.fetch_add(1))
+        ev.scenarios[mine[k]] = runOne(mine[k], values, figures);
     };
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < nThreads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
+  }
+  if (ranks) {
+    Packer p;
+    for (std::size_t j : mine) pack(p, ev.scenarios[j]);
+    const std::vector<std::string> all = ranks->allGather(p.bytes());
+    for (std::size_t from = 0; from < all.size(); ++from) {
+      Unpacker u(all[from]);
+      for (std::size_t j = from; j < n; j += all.size()) ev.scenarios[j] = unpack(u);
+    }
   }
   if (cancel_ && cancel_->load()) throw Cancelled();
   ev.figures = figures;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/simulation.h"
+#include "study/ranks.h"
 #include "tune/loop_figures.h"
 #include "tune/tune.h"
 
@@ -49,8 +50,11 @@ class Evaluator {
   // false runs the set on the calling thread (the optimiser's starts run in parallel).
   // The loop figures (margins, K_v) are computed when a constraint needs them or
   // when `figures` is true (for the report).
-  Evaluation evaluate(const std::vector<double>& values, bool parallel = true, bool figures = false) const;
-  // The set as its files are written (with the loop figures).
+  // `distribute`: the scenarios are spread over the ranks (setRanks), every rank
+  // calling this together and all returning the same evaluation.
+  Evaluation evaluate(const std::vector<double>& values, bool parallel = true, bool figures = false,
+                      bool distribute = false) const;
+  // The set as its files are written (with the loop figures; distributed over the ranks).
   Evaluation evaluateAsWritten() const;
 
   // The objective of a failed evaluation: 10x the objective as written (the
@@ -59,16 +63,18 @@ class Evaluator {
   double penalty() const { return 10.0 * penaltyBase_; }
   int threads() const { return threads_; }
   void setCancel(const std::atomic<bool>* c) { cancel_ = c; }
+  void setRanks(const Ranks* r) { ranks_ = r && r->size() > 1 ? r : nullptr; }
 
  private:
   struct Slot;
-  Evaluation run(const std::vector<double>* values, bool parallel, bool figures) const;
+  Evaluation run(const std::vector<double>* values, bool parallel, bool figures, bool distribute) const;
   ScenarioOutcome runOne(std::size_t j, const std::vector<double>* values, bool figures) const;
   bool constraintsNeedFigures_ = false;
   const TuneSpec& spec_;
   int threads_ = 1;
   double penaltyBase_ = 1.0;
   const std::atomic<bool>* cancel_ = nullptr;
+  const Ranks* ranks_ = nullptr;
   std::vector<Scenario> runnable_;  // the set without compared models (metrics only)
   struct SlotPool;
   std::unique_ptr<SlotPool> slots_;

@@ -30,13 +30,21 @@ bool nativeConstraints(Algorithm a) { return a == Algorithm::Cobyla || a == Algo
 double toZ(const TuneVariable& v, double x) { return v.log ? std::log10(x) : x; }
 double toX(const TuneVariable& v, double z) { return std::clamp(v.log ? std::pow(10.0, z) : z, v.min, v.max); }
 
+double totalViolation(const HistoryRow& r) {
+  double t = 0;
+  for (double v : r.violations) t += std::max(0.0, v);
+  return t;
+}
+
 // Whether a is a better choice than b: feasible before infeasible; among the
-// feasible the smaller objective, among the infeasible the smaller violation.
-bool better(const Evaluation& a, const Evaluation& b) {
+// feasible the smaller objective, among the infeasible one that ran before one that
+// failed, then the smaller violation. Ties keep the earlier row.
+bool better(const HistoryRow& a, const HistoryRow& b) {
   if (a.feasible != b.feasible) return a.feasible;
   if (!a.feasible) {
-    if (a.failed != b.failed) return !a.failed;
-    const double va = a.totalViolation(), vb = b.totalViolation();
+    const bool fa = a.status != "ok", fb = b.status != "ok";
+    if (fa != fb) return !fa;
+    const double va = totalViolation(a), vb = totalViolation(b);
     if (va != vb) return va < vb;
   }
   return a.objective < b.objective;
@@ -58,10 +66,9 @@ struct StartRun {
   int index = 0;
   int budget = 0;
   bool parallel = true;
+  bool distribute = false;  // the scenarios of each evaluation spread over the ranks
   double penaltyWeight = 0;  // L1 penalty per unit of relative violation (non-native algorithms)
   std::vector<HistoryRow> rows;
-  Evaluation best;
-  bool hasBest = false;
   std::vector<double> lastZ;
   Evaluation last;
   bool cancelled = false;
@@ -72,14 +79,10 @@ struct StartRun {
     if (!rows.empty() && z == lastZ) return last;
     std::vector<double> x(z.size());
     for (std::size_t i = 0; i < z.size(); ++i) x[i] = toX(spec->variables[i], z[i]);
-    last = evaluator->evaluate(x, parallel);
+    last = evaluator->evaluate(x, parallel, false, distribute);
     lastZ = z;
     HistoryRow r{index, last.values, last.objective, last.violations, last.feasible, firstStatus(last)};
     rows.push_back(std::move(r));
-    if (!hasBest || better(last, best)) {
-      best = last;
-      hasBest = true;
-    }
     const int d = done->fetch_add(1) + 1;
     if (opt->progress) opt->progress(d, total);
     return last;
@@ -153,6 +156,46 @@ struct StartRun {
   }
 };
 
+// With several ranks and several starts: every rank sends the history rows and stop
+// notes of the starts it ran and takes the others', so all ranks hold every start.
+void exchangeStarts(const Ranks& ranks, const TuneSpec& spec, std::vector<StartRun>& runs) {
+  Packer p;
+  for (const StartRun& r : runs) {
+    if (!ranks.owns(static_cast<std::size_t>(r.index))) continue;
+    p.num(r.index);
+    p.str(r.note);
+    p.num(r.cancelled ? 1 : 0);
+    p.num(static_cast<double>(r.rows.size()));
+    for (const HistoryRow& h : r.rows) {
+      for (double v : h.values) p.num(v);
+      p.num(h.objective);
+      for (double v : h.violations) p.num(v);
+      p.num(h.feasible ? 1 : 0);
+      p.str(h.status);
+    }
+  }
+  const std::size_t nv = spec.variables.size(), nc = spec.constraints.names().size();
+  for (const std::string& bytes : ranks.allGather(p.bytes())) {
+    Unpacker u(bytes);
+    while (!u.done()) {
+      StartRun& r = runs[static_cast<std::size_t>(u.num())];
+      r.note = u.str();
+      r.cancelled = u.num() != 0;
+      r.rows.resize(static_cast<std::size_t>(u.num()));
+      for (HistoryRow& h : r.rows) {
+        h.start = r.index;
+        h.values.resize(nv);
+        for (double& v : h.values) v = u.num();
+        h.objective = u.num();
+        h.violations.resize(nc);
+        for (double& v : h.violations) v = u.num();
+        h.feasible = u.num() != 0;
+        h.status = u.str();
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<double> startValues(const TuneSpec& spec) {
@@ -170,6 +213,8 @@ TuneResult runTune(const TuneSpec& spec, const TuneOptions& opt) {
   const int threads = opt.threads > 0 ? opt.threads : spec.threads;
   Evaluator ev(spec, threads);
   ev.setCancel(opt.cancel);
+  const Ranks* ranks = opt.ranks && opt.ranks->size() > 1 ? opt.ranks : nullptr;
+  ev.setRanks(ranks);
   TuneResult res;
   res.before = ev.evaluateAsWritten();
   ev.setPenaltyBase(!res.before.failed && res.before.objective > 0 ? res.before.objective : 1.0);
@@ -189,6 +234,7 @@ TuneResult runTune(const TuneSpec& spec, const TuneOptions& opt) {
     r.index = i;
     r.budget = spec.maxEvaluations / starts + (i < spec.maxEvaluations % starts ? 1 : 0);
     r.parallel = starts == 1;
+    r.distribute = ranks && starts == 1;
     if (!nativeConstraints(spec.algorithm) && spec.constraints.any()) r.penaltyWeight = ev.penalty();  // 10x the objective as written per unit of relative violation
     // Start 0 from the scenario; the others from points drawn from the seed.
     x0[i] = res.start;
@@ -204,35 +250,37 @@ TuneResult runTune(const TuneSpec& spec, const TuneOptions& opt) {
   if (starts == 1) {
     runs[0].run(x0[0]);
   } else {
-    // The starts share the threads; each runs its set on its own thread.
-    std::atomic<int> next{0};
+    // The starts share the threads (and the ranks: each runs the starts it owns);
+    // each start runs its set on its own thread.
+    std::vector<int> mine;
+    for (int i = 0; i < starts; ++i)
+      if (!ranks || ranks->owns(static_cast<std::size_t>(i))) mine.push_back(i);
+    std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (int i = next.fetch_add(1); i < starts; i = next.fetch_add(1)) runs[i].run(x0[i]);
+      for (std::size_t k = next.fetch_add(1); k < mine.size(); k = next.fetch_add(1)) runs[mine[k]].run(x0[mine[k]]);
     };
-    const int nThreads = std::min(starts, ev.threads());
+    const int nThreads = std::min(static_cast<int>(mine.size()), ev.threads());
     std::vector<std::thread> pool;
     for (int t = 1; t < nThreads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
+    if (ranks) exchangeStarts(*ranks, spec, runs);
   }
   for (const auto& r : runs)
     if (r.cancelled) throw Cancelled();
   if (opt.cancel && opt.cancel->load()) throw Cancelled();
 
-  bool have = false;
   for (auto& r : runs) {
-    if (r.hasBest && (!have || better(r.best, res.best))) {
-      res.best = r.best;
-      have = true;
-    }
     if (!r.note.empty()) res.notes.push_back("start " + std::to_string(r.index) + ": " + r.note);
     res.history.insert(res.history.end(), r.rows.begin(), r.rows.end());
   }
   res.evaluations = static_cast<int>(res.history.size());
-  if (!have) res.best = res.before;  // no evaluation at all (cannot happen with a budget >= 1)
-  // The same point again with the loop figures for the report (a run is
-  // deterministic, so the figures are those of the chosen evaluation).
-  if (!res.best.figures && !res.best.values.empty()) res.best = ev.evaluate(res.best.values, true, true);
+  const HistoryRow* best = nullptr;
+  for (const HistoryRow& h : res.history)
+    if (!best || better(h, *best)) best = &h;
+  // The chosen point again, with the loop figures for the report: a run is
+  // deterministic, so this is the evaluation the row records.
+  res.best = best ? ev.evaluate(best->values, true, true, true) : res.before;
   res.feasible = res.best.feasible;
   return res;
 }

@@ -39,6 +39,10 @@ struct TuneOptions {
   // Evaluations done so far of the budget; called from the optimiser threads.
   std::function<void(int done, int total)> progress;
   int threads = 0;  // overrides spec.threads when > 0
+  // Several processes (MPI, study/ranks.h): one start's evaluations spread their
+  // scenarios over the ranks, several starts are shared out among them; every rank
+  // returns the same result. Null: this process alone.
+  const Ranks* ranks = nullptr;
 };
 
 // Runs the whole tune. Throws Cancelled when cancelled; failing runs are penalised
