@@ -9,7 +9,23 @@ add_executable(contourlab-cli
   cmd_analyse.cpp cmd_identify.cpp cmd_export.cpp
   cmd_ballbar.cpp
   cmd_tune.cpp
+  mpi_ranks.cpp
 )
 target_link_libraries(contourlab-cli PRIVATE contourlab_core)
 contourlab_warnings(contourlab-cli)
+
+# MPI (optional): `mpirun -np N contourlab-cli study|tune ...` shares the runs out
+# over the ranks (app/cli/mpi_ranks.cpp, core/study/ranks.h).
+option(CONTOURLAB_MPI "Spread study and tune runs over MPI ranks under mpirun (OpenMPI)" ON)
+set(CONTOURLAB_CLI_MPI OFF CACHE INTERNAL "contourlab-cli is built with MPI")
+if(CONTOURLAB_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    target_link_libraries(contourlab-cli PRIVATE MPI::MPI_C)
+    # The C API only: OpenMPI's mpi.h pulls in the removed C++ bindings otherwise.
+    target_compile_definitions(contourlab-cli PRIVATE CONTOURLAB_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+    set(CONTOURLAB_CLI_MPI ON CACHE INTERNAL "contourlab-cli is built with MPI")
+    set(CONTOURLAB_MPIEXEC "${MPIEXEC_EXECUTABLE}" CACHE INTERNAL "mpirun for the MPI tests")
+  endif()
+endif()
 install(TARGETS contourlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -32,6 +32,7 @@ int cmdStudy(const Args& args) {
     if (!limit) return fail("study: --max-samples needs a number >= 1 (e.g. 1e9)");
     opt.maxSamples = *limit;
   }
+  opt.ranks = &cliRanks();  // under mpirun the cases are shared out over the ranks
   study::StudySpec spec = study::readStudyFile(pa.positional[0]);
   std::vector<study::CaseResult> results;
   try {
@@ -42,6 +43,7 @@ int cmdStudy(const Args& args) {
     throw InputError({spec.file, 1, 1}, "the study needs more memory than this machine can give (try --threads 1)");
   }
   const std::string csv = study::studyCsv(spec, results), md = study::studyMarkdown(spec, results);
+  if (cliRanks().rank() != 0) return 0;  // every rank holds the table; rank 0 writes it
   writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
     std::ofstream c(dir / "study.csv");
     c << csv;

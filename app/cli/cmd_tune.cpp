@@ -53,6 +53,7 @@ int cmdTune(const Args& args) {
     if (t.empty() || *end || n < 1 || n > 1024) return fail("tune: --threads needs a number from 1 to 1024");
     opt.threads = static_cast<int>(n);
   }
+  opt.ranks = &cliRanks();
   const tune::TuneSpec spec = tune::readTuneFile(pa.positional[0]);
   const tune::TuneResult r = tune::runTune(spec, opt);
   if (r.before.failed) {
@@ -65,7 +66,8 @@ int cmdTune(const Args& args) {
   const std::string result = tune::resultJson(spec, r).dump(2) + "\n";
   const std::string history = tune::historyCsv(spec, r);
   const std::string tuned = tune::tunedScenarioText(spec, r);
-  writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
+  // Under mpirun every rank holds the same result; rank 0 writes it.
+  if (cliRanks().rank() == 0) writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
     std::ofstream a(dir / "result.json"), b(dir / "history.csv"), c(dir / "tuned.json");
     a << result;
     b << history;

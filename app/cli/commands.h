@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli_util.h"
+#include "study/ranks.h"
 
 namespace cl::cli {
 
@@ -13,5 +14,10 @@ int cmdBallbar(const Args& args);  // ballbar SCENARIO.json --out DIR
 int cmdTune(const Args& args);     // tune TUNE.json --out DIR (cmd_tune.cpp)
 int cmdDocs(const Args& args);     // docs scenario (prints docs/scenario.md)
 int cmdCapture(const std::string& cmd, const Args& args);  // analyse | identify | export (cmd_analyse.cpp)
+
+// The processes of this invocation (mpi_ranks.cpp): MPI ranks under mpirun when built
+// with CONTOURLAB_MPI, else this process alone. study and tune share their runs out.
+void startRanks(int& argc, char**& argv);
+const Ranks& cliRanks();
 
 }  // namespace cl::cli

@@ -32,6 +32,7 @@ void usage(std::ostream& os) {
 int main(int argc, char** argv) {
   using namespace cl::cli;
   cl::util::keepFreedMemoryForReuse();  // study runs reuse the same buffers
+  startRanks(argc, argv);               // MPI ranks under mpirun (study, tune)
   if (argc < 2) {
     usage(std::cerr);
     return 2;

@@ -25,3 +25,23 @@ endforeach()
 contourlab_cli_golden(NAME tune.infeasible ARGS tune ${c}/infeasible.tune.json --out @OUT@ --quiet EXIT 2
   STDOUT golden/empty.txt STDERR golden/infeasible.err
   VALUES "result.json|#/values|1|0" "history.csv|eval@last|10|0")
+
+# MPI (issue 13 item 5): two ranks give the same files as one process -- a set
+# whose scenarios are shared out per evaluation, starts shared out among the ranks,
+# and a study's cases.
+if(CONTOURLAB_CLI_MPI AND CONTOURLAB_MPIEXEC)
+  function(contourlab_mpi_compare name workdir files)
+    string(REPLACE ";" "\\;" args_esc "${ARGN}")
+    string(REPLACE ";" "\\;" files_esc "${files}")
+    add_test(NAME cli.${name}
+      COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:contourlab-cli> -DMPIEXEC=${CONTOURLAB_MPIEXEC}
+        -DARGS=${args_esc} -DFILES=${files_esc} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name} -DWORKDIR=${workdir}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.cmake)
+    set_tests_properties(cli.${name} PROPERTIES LABELS "cli;mpi" PROCESSORS 2)
+  endfunction()
+  set(tuned "result.json;history.csv;tuned.json")
+  contourlab_mpi_compare(tune.mpi_set ${CMAKE_CURRENT_SOURCE_DIR} "${tuned}" tune ${c}/set.tune.json)
+  contourlab_mpi_compare(tune.mpi_starts ${CMAKE_CURRENT_SOURCE_DIR} "${tuned}" tune ${c}/starts.tune.json)
+  contourlab_mpi_compare(study.mpi_matrix ${PROJECT_SOURCE_DIR}/tests/cli/study "study.csv;study.md"
+    study cases/matrix.study.json)
+endif()
