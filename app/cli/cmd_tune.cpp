@@ -56,13 +56,6 @@ int cmdTune(const Args& args) {
   opt.ranks = &cliRanks();
   const tune::TuneSpec spec = tune::readTuneFile(pa.positional[0]);
   const tune::TuneResult r = tune::runTune(spec, opt);
-  if (r.before.failed) {
-    // The scenarios as written must run: they are the yardstick of the penalty.
-    for (std::size_t k = 0; k < r.before.scenarios.size(); ++k)
-      if (r.before.scenarios[k].status != "ok")
-        throw InputError({spec.scenarios[k].file, 1, 1},
-                         "the scenario as written does not run (" + r.before.scenarios[k].message + ")");
-  }
   const std::string result = tune::resultJson(spec, r).dump(2) + "\n";
   const std::string history = tune::historyCsv(spec, r);
   const std::string tuned = tune::tunedScenarioText(spec, r);

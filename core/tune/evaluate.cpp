@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -62,6 +63,8 @@ Evaluator::Evaluator(const TuneSpec& spec, int threads) : spec_(spec), slots_(st
   for (const auto& ts : spec.scenarios) {
     Scenario s = ts.loaded.scenario;
     s.compareEstimators.clear();  // metrics only: nothing stored per sample
+    const double feed = s.feedParams().rate;
+    duration_.push_back(feed > 0 ? ts.loaded.path->length() / feed : 0.0);
     runnable_.push_back(std::move(s));
   }
   const TuneConstraints& c = spec.constraints;
@@ -95,6 +98,9 @@ ScenarioOutcome Evaluator::runOne(std::size_t j, const std::vector<double>* valu
   } catch (const UnstableError& e) {
     out.status = "unstable";
     out.message = e.what();
+    // "unstable: |error| exceeded X mm at t = Y s" (core/sim)
+    const std::size_t at = out.message.find("at t = ");
+    if (at != std::string::npos) out.failTime = std::strtod(out.message.c_str() + at + 7, nullptr);
   } catch (const sim::RunBudgetError& e) {
     out.status = "budget";
     out.message = e.message();
@@ -117,6 +123,7 @@ namespace {
 void pack(Packer& p, const ScenarioOutcome& o) {
   p.str(o.status);
   p.str(o.message);
+  p.num(o.failTime);
   for (double v : {o.contour.peak, o.contour.mean, o.contour.rms, o.contour.ise}) p.num(v);
   for (double v : o.effortPeak) p.num(v);
   p.num(static_cast<double>(o.axes.size()));
@@ -132,6 +139,7 @@ ScenarioOutcome unpack(Unpacker& u) {
   ScenarioOutcome o;
   o.status = u.str();
   o.message = u.str();
+  o.failTime = u.num();
   o.contour.peak = u.num();
   o.contour.mean = u.num();
   o.contour.rms = u.num();
@@ -197,7 +205,19 @@ Evaluation Evaluator::run(const std::vector<double>* values, bool parallel, bool
     ev.sum.rms += o.contour.rms;
     ev.sum.ise += o.contour.ise;
   }
-  ev.objective = ev.failed ? penalty() : objectiveOf(spec_.objective, ev.sum);
+  if (ev.failed) {
+    double reached = 0;  // share of the path the failed runs got through, averaged
+    int nFailed = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const ScenarioOutcome& o = ev.scenarios[j];
+      if (o.status == "ok") continue;
+      ++nFailed;
+      if (o.status == "unstable" && duration_[j] > 0) reached += std::min(1.0, o.failTime / duration_[j]);
+    }
+    ev.objective = penalty() * (2.0 - reached / nFailed);
+  } else {
+    ev.objective = objectiveOf(spec_.objective, ev.sum);
+  }
 
   // Constraints, each as a relative violation (<= 0: met).
   const TuneConstraints& c = spec_.constraints;

@@ -21,6 +21,7 @@ namespace cl::tune {
 struct ScenarioOutcome {
   std::string status = "ok";  // ok | unstable | budget | error
   std::string message;
+  double failTime = 0;  // when an unstable run diverged (s)
   ErrorStats contour;
   double effortPeak[3] = {0, 0, 0};
   std::vector<AxisFigures> axes;  // empty when not computed
@@ -57,8 +58,10 @@ class Evaluator {
   // The set as its files are written (with the loop figures; distributed over the ranks).
   Evaluation evaluateAsWritten() const;
 
-  // The objective of a failed evaluation: 10x the objective as written (the
-  // scenarios as written are the yardstick), or 1 if that failed too.
+  // The objective of a failed evaluation lies between penalty() and 2 penalty():
+  // 10x the objective as written (the yardstick; 1 if that failed too), times
+  // 2 - the share of the path the failed runs got through before diverging, so
+  // that even among unstable trials the optimiser sees which way is better.
   void setPenaltyBase(double base) { penaltyBase_ = base; }
   double penalty() const { return 10.0 * penaltyBase_; }
   int threads() const { return threads_; }
@@ -76,6 +79,7 @@ class Evaluator {
   const std::atomic<bool>* cancel_ = nullptr;
   const Ranks* ranks_ = nullptr;
   std::vector<Scenario> runnable_;  // the set without compared models (metrics only)
+  std::vector<double> duration_;    // path length / feed of each scenario (s)
   struct SlotPool;
   std::unique_ptr<SlotPool> slots_;
 };

@@ -47,7 +47,12 @@ TEST(TuneEval, AnUnstableTrialIsAPenalisedEvaluation) {
   EXPECT_TRUE(e.failed);
   EXPECT_FALSE(e.feasible);
   EXPECT_EQ(e.scenarios[0].status, "unstable");
-  EXPECT_DOUBLE_EQ(e.objective, 2.5);
+  // Between 10 and 20 times the base: less the further the run got before diverging.
+  EXPECT_GT(e.objective, 2.5);
+  EXPECT_LE(e.objective, 5.0);
+  const double t = e.scenarios[0].failTime;
+  EXPECT_GT(t, 0.0);
+  EXPECT_DOUBLE_EQ(e.objective, 2.5 * (2.0 - t / (spec.scenarios[0].loaded.path->length() / 62.0)));
 }
 
 TEST(TuneEval, TheResultDoesNotDependOnTheThreads) {
@@ -106,6 +111,38 @@ TEST(TuneEval, AConstraintNoPointMeetsGivesTheLeastInfeasiblePoint) {
   for (const auto& h : r.history)
     if (h.status == "ok") least = std::min(least, h.violations[0]);
   EXPECT_DOUBLE_EQ(r.best.violations[0], least);
+}
+
+TEST(TuneEval, AnUnstableStartIsTunedToAStableLoop) {
+  TuneSpec spec = readTuneFile(writeTune("unstable_start", circleTune(kTwoGains, R"(, "max_evaluations": 40)")));
+  // Written with kp K = 1e5 1/s: the set as written diverges.
+  spec.scenarios[0].loaded.scenario.axes[0].controller.values.set("kp", 10000.0);
+  const TuneResult r = runTune(spec);
+  EXPECT_TRUE(r.before.failed);
+  EXPECT_EQ(r.before.scenarios[0].status, "unstable");
+  EXPECT_GT(r.before.objective, 10.0);  // the penalty with J0 = 1
+  EXPECT_LE(r.before.objective, 20.0);
+  EXPECT_EQ(r.history.front().status, "unstable");
+  ASSERT_FALSE(r.best.failed);
+  EXPECT_LT(r.best.objective, 1.0);
+}
+
+TEST(TuneEval, TheEffortConstraintKeepsEveryAxisBelowItsLimit) {
+  // As written the y drive peaks at 9.67 input units (x 6.75): over a limit of 8.
+  const TuneSpec spec = readTuneFile(writeTune(
+      "effort", circleTune(R"([{"key": "axes.y.controller.kp", "min": 1, "max": 20, "log": true},
+                               {"key": "contour.controller.gain", "min": 1, "max": 200, "log": true}])",
+                           R"(, "constraints": {"effort_peak": 8}, "max_evaluations": 40)")));
+  const TuneResult r = runTune(spec);
+  ASSERT_EQ(r.before.violations.size(), 1u);
+  EXPECT_NEAR(r.before.violations[0], r.before.scenarios[0].effortPeak[1] / 8.0 - 1.0, 1e-15);
+  EXPECT_GT(r.before.violations[0], 0.0);
+  ASSERT_TRUE(r.feasible);
+  for (int a = 0; a < 2; ++a) EXPECT_LE(r.best.scenarios[0].effortPeak[a], 8.0) << a;
+  // The limit is a real trade: the tuned peak error is not the unconstrained one's.
+  TuneSpec free = spec;
+  free.constraints = {};
+  EXPECT_LT(runTune(free).best.objective, r.best.objective);
 }
 
 }  // namespace
