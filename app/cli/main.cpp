@@ -41,6 +41,8 @@ const Command kCommands[] = {
     {"study", "STUDY.json --out DIR", "run a matrix of scenarios; writes metrics tables", "",
      "--out=DIR --threads=N --quiet --max-samples=N",
      [](const std::string&, const Args& a) { return cl::cli::cmdStudy(a); }},
+    {"tune", "TUNE.json --out DIR", "optimise gains on the contour error of a tuning set (docs/tuning.md)", "",
+     "--out=DIR --threads=N --quiet", [](const std::string&, const Args& a) { return cl::cli::cmdTune(a); }},
     {"gcode", "FILE --segments|--summary", "read a G-code program (or a DXF or CSV path file)", "",
      "--segments --summary --inch --no-block-delete --rapid-mm-s=N --feed-mm-s=N "
      "--profile=constant|trapezoid|scurve --accel-mm-s2=N --jerk-mm-s3=N --max-loop-iterations=N --layer=NAME "
@@ -116,6 +118,7 @@ void printCommandTable(std::ostream& os) {
 int main(int argc, char** argv) {
   using namespace cl::cli;
   cl::util::keepFreedMemoryForReuse();  // study runs reuse the same buffers
+  startRanks(argc, argv);               // MPI ranks under mpirun (study, tune)
   if (argc < 2) {
     usage(std::cerr);
     return 2;
