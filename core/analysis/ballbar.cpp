@@ -24,44 +24,41 @@ std::string upper(const std::string& s) {
   return u;
 }
 
-// The smooth model of dr (docs/ballbar.md, "Diagnosis"): column j of sample
-// (c, s) = (cos theta, sin theta) in direction d (+1 ccw, -1 cw).
-enum Col {
-  kRadius,      // 1
-  kSquareness,  // sin 2theta, does not reverse
-  kScale,       // cos 2theta, does not reverse
-  kBacklashP,   // d/2 sgn(sin) cos: the first axis trails by b/2 against its motion
-  kBacklashQ,   // -d/2 sgn(cos) sin
-  kLateralP,    // d/2 |cos|
-  kLateralQ,    // d/2 |sin|
-  kServo,       // d sin 2theta, reverses with the direction (two directions only)
-  kCentre0,     // cos, sin per direction (set-up offset of the centre)
-};
-
 // One sample as the model sees it: position, direction cosines about the nominal
 // centre, angle, and the angles travelled since the last reversal of each axis.
 struct Sample {
   double x, y, c, s, a, phiP, phiQ;
-  double sp, cp, sq, cq;  // sin, cos of 2 pi x / L_p and 2 pi y / L_q (once the periods are known)
 };
 
-struct Model {
-  int ncols = 0;
+// The columns of the design matrix X of the smooth model of dr (docs/ballbar.md,
+// "Diagnosis") for a sample (c, s) = (cos theta, sin theta) in direction d (+1 ccw,
+// -1 cw). The columns that stay the same in every fit come first, so that their
+// Gram matrix is formed once; then the two backlash columns (their steps are spread
+// by the gaps of the previous fit); then the cyclic ones (once the periods are known).
+struct Layout {
+  static constexpr int kRadius = 0;      // 1
+  static constexpr int kSquareness = 1;  // sin 2theta, does not reverse
+  static constexpr int kScale = 2;       // cos 2theta, does not reverse
+  static constexpr int kLateralP = 3;    // d/2 |cos|
+  static constexpr int kLateralQ = 4;    // d/2 |sin|
+  static constexpr int kServo = 5;       // d sin 2theta, reverses (two directions only)
   bool servo = false;
   int ndir = 1;
-  double Lp = 0, Lq = 0;  // cyclic periods (0: no cyclic columns), the last 2 + 2 columns
-  int cycCol = 0;
-  void finish() {
-    cycCol = kServo + (servo ? 1 : 0) + 2 * ndir;
-    ncols = cycCol + (Lp > 0 ? 2 : 0) + (Lq > 0 ? 2 : 0);
-  }
-  // Backlash gaps of the previous fit (mm, 0 = an instant step). After a reversal
-  // the drive must travel the gap b before the table follows: while the drive has
-  // gone R (1 - cos phi) < b since the reversal (phi the angle travelled since), the
-  // table stands, and the step of b is spread over those first degrees.
+  int centre(int run) const { return kServo + (servo ? 1 : 0) + 2 * run; }  // cos, sin per direction (set-up)
+  int nFixed() const { return centre(ndir); }
+  int backlashP() const { return nFixed(); }      // d/2 sgn(sin) cos: the first axis trails by b/2
+  int backlashQ() const { return nFixed() + 1; }  // -d/2 sgn(cos) sin
+  int cyclic() const { return nFixed() + 2; }
+};
+
+// Backlash gaps of the previous fit (mm, 0 = an instant step). After a reversal the
+// drive must travel the gap b before the table follows: while the drive has gone
+// R (1 - cos phi) < b since the reversal (phi the angle travelled since), the table
+// stands, and the step of b is spread over those first degrees.
+struct Gaps {
   double bP = 0, bQ = 0, R = 1;
   double phiP0 = 0, phiQ0 = 0;  // angle the drive needs to cross each gap
-  void setGaps(double p, double q) {
+  void set(double p, double q) {
     bP = p;
     bQ = q;
     phiP0 = bP > 0 ? std::acos(std::max(-1.0, 1 - bP / R)) : 0;
@@ -71,32 +68,35 @@ struct Model {
     if (!(b > 0) || phi >= phi0) return 1.0;
     return std::min(1.0, R * (1 - std::cos(phi)) / b);
   }
-  // phiP, phiQ: angle travelled since the last reversal of the first / second axis.
-  void fill(const Sample& m, int d, int run, double* row) const {
-    const double c = m.c, s = m.s;
-    row[kRadius] = 1.0;
-    row[kSquareness] = 2 * c * s;
-    row[kScale] = c * c - s * s;
-    row[kBacklashP] = d * sgn(s) * c * (stepFraction(m.phiP, bP, phiP0) - 0.5);
-    row[kBacklashQ] = -d * sgn(c) * s * (stepFraction(m.phiQ, bQ, phiQ0) - 0.5);
-    row[kLateralP] = 0.5 * d * std::fabs(c);
-    row[kLateralQ] = 0.5 * d * std::fabs(s);
-    int j = kServo;
-    if (servo) row[j++] = 2 * d * c * s;
-    for (int r = 0; r < ndir; ++r) {
-      row[j++] = r == run ? c : 0.0;
-      row[j++] = r == run ? s : 0.0;
-    }
-    if (Lp > 0) {
-      row[j++] = c * m.sp;
-      row[j++] = c * m.cp;
-    }
-    if (Lq > 0) {
-      row[j++] = s * m.sq;
-      row[j++] = s * m.cq;
-    }
-  }
 };
+
+// Gram entries as column dot products: for tall, thin X (some 10^5 rows, at most 17
+// columns) these stream each column pair once, where a matrix product spends more
+// time packing X than multiplying. rows[j] is the row range where column j can be
+// nonzero (the centre columns of a direction are zero outside its rows).
+struct RowRange {
+  Eigen::Index lo = 0, hi = 0;
+};
+
+void gramRows(const Eigen::MatrixXd& X, const std::vector<RowRange>& rows, int from, int to, int K,
+              Eigen::MatrixXd& G) {
+  for (int a = from; a < to; ++a)
+    for (int b = 0; b <= a && b < K; ++b) {
+      const Eigen::Index lo = std::max(rows[a].lo, rows[b].lo), hi = std::min(rows[a].hi, rows[b].hi);
+      G(a, b) = G(b, a) = hi > lo ? X.col(a).segment(lo, hi - lo).dot(X.col(b).segment(lo, hi - lo)) : 0.0;
+    }
+}
+
+// Least squares of y on the first K columns of X; Gff is the Gram matrix of the
+// first nf (fixed) columns, formed once by the caller.
+Eigen::VectorXd solveNormal(const Eigen::MatrixXd& X, const std::vector<RowRange>& rows, int nf, int K,
+                            const Eigen::MatrixXd& Gff, const Eigen::VectorXd& y) {
+  Eigen::MatrixXd AtA(K, K);
+  AtA.topLeftCorner(nf, nf) = Gff;
+  gramRows(X, rows, nf, K, K, AtA);
+  const Eigen::VectorXd Atb = X.leftCols(K).transpose() * y;
+  return AtA.ldlt().solve(Atb);
+}
 
 // Cyclic error along one axis: dr = A sin(2 pi x / L + phase) w(theta), w = cos
 // (first axis) or sin (second). The residual is binned along x; the period with the
@@ -189,6 +189,18 @@ CyclicFit bestPeriod(const CyclicBins& bins, double Lmin, double Lmax) {
   return best;
 }
 
+// Angle swept by a sequence of angles in [0, 360) degrees, unwrapped, absolute.
+double sweptFromAngles(const std::vector<double>& deg) {
+  double swept = 0;
+  for (std::size_t i = 1; i < deg.size(); ++i) {
+    double d = deg[i] - deg[i - 1];
+    if (d > 180) d -= 360;
+    if (d < -180) d += 360;
+    swept += d;
+  }
+  return std::fabs(swept);
+}
+
 }  // namespace
 
 const Diagnosis* BallbarReport::find(const std::string& key) const {
@@ -237,7 +249,7 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
     f.direction = r.direction;
     f.data = ballbar(nominal, r.p, r.q, r.n);
     f.minZone = minZoneCircle(r.p, r.q, r.n, f.data.fig.lsq.cx, f.data.fig.lsq.cy);
-    f.coverageDeg = sweptAngleDeg(nominal, r.p, r.q, r.n);
+    f.coverageDeg = sweptFromAngles(f.data.angleDeg);
     rep.runs.push_back(std::move(f));
   }
 
@@ -261,12 +273,13 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
       const BallbarRunInput& r = runs[ri];
       for (std::size_t i = 0; i < r.n; ++i) {
         const double dp = r.p[i] - rep.lsqBoth.cx, dq = r.q[i] - rep.lsqBoth.cy;
-        const double rad = std::hypot(dp, dq);
+        const double rad = std::sqrt(dp * dp + dq * dq);
         lo = std::min(lo, rad);
         hi = std::max(hi, rad);
-        double a = std::atan2(dq, dp);
-        if (a < 0) a += 2 * kPi;
-        const int b = std::min(kBins - 1, static_cast<int>(a / (2 * kPi) * kBins));
+        // Binned by the angle about the nominal centre (computed once, with the
+        // figures): it differs from the angle about the LSQ centre by |offset| / R,
+        // some 1e-5 rad, far below the 0.1 deg bins.
+        const int b = std::min(kBins - 1, static_cast<int>(rep.runs[ri].data.angleDeg[i] * (kBins / 360.0)));
         sum[ri][b] += rad;
         cnt[ri][b] += 1;
       }
@@ -279,84 +292,91 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   }
 
   // Diagnosis: least squares of dr (about the nominal circle) on the smooth model.
-  Model m;
-  m.ndir = static_cast<int>(runs.size());
-  m.servo = runs.size() == 2 && runs[0].direction != runs[1].direction;
+  // Every sample of both directions is a row of X (run ri from off[ri]); the angle
+  // comes from the figures above (one atan2 per sample).
+  Layout lay;
+  lay.ndir = static_cast<int>(runs.size());
+  lay.servo = runs.size() == 2 && runs[0].direction != runs[1].direction;
+  std::vector<std::size_t> off(runs.size() + 1, 0);
+  for (std::size_t ri = 0; ri < runs.size(); ++ri) off[ri + 1] = off[ri] + runs[ri].n;
   double pLo = INFINITY, pHi = -INFINITY, qLo = INFINITY, qHi = -INFINITY;
-  for (const BallbarRunInput& r : runs)
-    for (std::size_t i = 0; i < r.n; ++i) {
-      pLo = std::min(pLo, r.p[i]);
-      pHi = std::max(pHi, r.p[i]);
-      qLo = std::min(qLo, r.q[i]);
-      qHi = std::max(qHi, r.q[i]);
-    }
-  std::vector<std::vector<double>> res(runs.size());
-  std::vector<std::vector<Sample>> smp(runs.size());
+  std::vector<Sample> smp(total);
+  Eigen::VectorXd dev(static_cast<Eigen::Index>(total));
+  const int nf = lay.nFixed();
+  Eigen::MatrixXd X(static_cast<Eigen::Index>(total), nf + 2 + 4);
   for (std::size_t ri = 0; ri < runs.size(); ++ri) {
     const BallbarRunInput& r = runs[ri];
-    res[ri].resize(r.n);
-    smp[ri].resize(r.n);
+    const BallbarData& bd = rep.runs[ri].data;
+    const double d = r.direction;
     for (std::size_t i = 0; i < r.n; ++i) {
-      Sample& q = smp[ri][i];
+      const std::size_t k = off[ri] + i;
+      const auto row = static_cast<Eigen::Index>(k);
+      Sample& q = smp[k];
       const double dp = r.p[i] - nominal.cx, dq = r.q[i] - nominal.cy;
-      const double rad = std::hypot(dp, dq);
+      const double rad = bd.deviation[i] + R;
       q.x = r.p[i];
       q.y = r.q[i];
       q.c = dp / rad;
       q.s = dq / rad;
-      q.a = std::atan2(dq, dp);
-      if (q.a < 0) q.a += 2 * kPi;
+      q.a = bd.angleDeg[i] * (kPi / 180);
+      pLo = std::min(pLo, q.x);
+      pHi = std::max(pHi, q.x);
+      qLo = std::min(qLo, q.y);
+      qHi = std::max(qHi, q.y);
       // Travelled since angle 0 (mod pi: the first axis reverses at 0 and 180 deg) and
       // since 90 deg (the second axis, at 90 and 270 deg).
       const double t0 = r.direction > 0 ? q.a : 2 * kPi - q.a;
       const double t90 = r.direction > 0 ? q.a - kPi / 2 : 2 * kPi + kPi / 2 - q.a;
-      q.phiP = std::fmod(t0, kPi);
-      q.phiQ = std::fmod(t90 + 2 * kPi, kPi);
+      q.phiP = t0 >= kPi ? t0 - kPi : t0;
+      double p90 = t90 < 0 ? t90 + 2 * kPi : t90;
+      while (p90 >= kPi) p90 -= kPi;
+      q.phiQ = p90;
+      dev[row] = bd.deviation[i];
+      const double c = q.c, s = q.s;
+      X(row, Layout::kRadius) = 1.0;
+      X(row, Layout::kSquareness) = 2 * c * s;
+      X(row, Layout::kScale) = c * c - s * s;
+      X(row, Layout::kLateralP) = 0.5 * d * std::fabs(c);
+      X(row, Layout::kLateralQ) = 0.5 * d * std::fabs(s);
+      if (lay.servo) X(row, Layout::kServo) = 2 * d * c * s;
+      for (int rr = 0; rr < lay.ndir; ++rr) {
+        X(row, lay.centre(rr)) = rr == static_cast<int>(ri) ? c : 0.0;
+        X(row, lay.centre(rr) + 1) = rr == static_cast<int>(ri) ? s : 0.0;
+      }
     }
   }
-  double row[24];
-  // Fits dr on the model's columns; leaves the residuals in res.
-  auto fit = [&](const Model& md, bool residuals) {
-    const int K = md.ncols;
-    double ata[24][24] = {}, atb[24] = {};
+  std::vector<RowRange> rows(static_cast<std::size_t>(X.cols()), RowRange{0, X.rows()});
+  for (int rr = 0; rr < lay.ndir; ++rr)
+    for (int j = 0; j < 2; ++j)
+      rows[static_cast<std::size_t>(lay.centre(rr) + j)] = {static_cast<Eigen::Index>(off[rr]),
+                                                            static_cast<Eigen::Index>(off[rr + 1])};
+  Eigen::MatrixXd Gff(nf, nf);
+  gramRows(X, rows, 0, nf, nf, Gff);
+  Gaps gaps;
+  gaps.R = R;
+  Eigen::VectorXd res;
+  auto fillBacklash = [&] {
     for (std::size_t ri = 0; ri < runs.size(); ++ri) {
-      const BallbarRunInput& r = runs[ri];
-      const std::vector<double>& dev = rep.runs[ri].data.deviation;
-      for (std::size_t i = 0; i < r.n; ++i) {
-        md.fill(smp[ri][i], r.direction, static_cast<int>(ri), row);
-        for (int a = 0; a < K; ++a) {
-          const double ra = row[a];
-          for (int b = 0; b <= a; ++b) ata[a][b] += ra * row[b];
-          atb[a] += ra * dev[i];
-        }
+      const double d = runs[ri].direction;
+      for (std::size_t k = off[ri]; k < off[ri + 1]; ++k) {
+        const Sample& q = smp[k];
+        const auto row = static_cast<Eigen::Index>(k);
+        X(row, lay.backlashP()) = d * sgn(q.s) * q.c * (gaps.stepFraction(q.phiP, gaps.bP, gaps.phiP0) - 0.5);
+        X(row, lay.backlashQ()) = -d * sgn(q.c) * q.s * (gaps.stepFraction(q.phiQ, gaps.bQ, gaps.phiQ0) - 0.5);
       }
     }
-    Eigen::MatrixXd AtA(K, K);
-    Eigen::VectorXd Atb(K);
-    for (int a = 0; a < K; ++a) {
-      Atb[a] = atb[a];
-      for (int b = 0; b <= a; ++b) AtA(a, b) = AtA(b, a) = ata[a][b];
-    }
-    const Eigen::VectorXd coef = AtA.ldlt().solve(Atb);
-    for (std::size_t ri = 0; residuals && ri < runs.size(); ++ri) {
-      const BallbarRunInput& r = runs[ri];
-      const std::vector<double>& dev = rep.runs[ri].data.deviation;
-      for (std::size_t i = 0; i < r.n; ++i) {
-        md.fill(smp[ri][i], r.direction, static_cast<int>(ri), row);
-        res[ri][i] = dev[i] - Eigen::Map<const Eigen::VectorXd>(row, K).dot(coef);
-      }
-    }
-    return coef;
   };
-  m.R = R;
-  m.finish();
   {
     // Again with the backlash steps spread by the gaps found (the final fit below
     // spreads them by the gaps of this one).
-    Eigen::VectorXd c0 = fit(m, false);
-    m.setGaps(c0[kBacklashP], c0[kBacklashQ]);
-    c0 = fit(m, true);
-    m.setGaps(c0[kBacklashP], c0[kBacklashQ]);
+    fillBacklash();
+    Eigen::VectorXd c0 = solveNormal(X, rows, nf, nf + 2, Gff, dev);
+    gaps.set(c0[lay.backlashP()], c0[lay.backlashQ()]);
+    fillBacklash();
+    c0 = solveNormal(X, rows, nf, nf + 2, Gff, dev);
+    res = dev - X.leftCols(nf + 2) * c0;
+    gaps.set(c0[lay.backlashP()], c0[lay.backlashQ()]);
+    fillBacklash();
   }
 
   // Cyclic error: the period of each axis from what the smooth model leaves (the
@@ -365,51 +385,43 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   const double Lmax = st.maxCyclicPeriodMm > 0 ? st.maxCyclicPeriodMm : R / 4;
   auto scan = [&](bool first, double lo, double hi) {
     CyclicBins bins(lo, hi, nb);
-    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
-      const BallbarRunInput& r = runs[ri];
-      for (std::size_t i = 0; i < r.n; ++i) {
-        const Sample& q = smp[ri][i];
-        bins.add(first ? q.x : q.y, first ? q.c : q.s, res[ri][i]);
-      }
+    for (std::size_t k = 0; k < total; ++k) {
+      const Sample& q = smp[k];
+      bins.add(first ? q.x : q.y, first ? q.c : q.s, res[static_cast<Eigen::Index>(k)]);
     }
     return bestPeriod(bins, std::max(st.minCyclicPeriodMm, 8 * bins.binWidth()), Lmax);
   };
+  // The cyclic columns of one axis at period L: w sin, w cos of 2 pi x / L.
+  int K = nf + 2;
+  auto addCyclic = [&](bool first, double L) {
+    for (std::size_t k = 0; k < total; ++k) {
+      const Sample& q = smp[k];
+      const double ph = 2 * kPi * (first ? q.x : q.y) / L;
+      const double w = first ? q.c : q.s;
+      X(static_cast<Eigen::Index>(k), K) = w * std::sin(ph);
+      X(static_cast<Eigen::Index>(k), K + 1) = w * std::cos(ph);
+    }
+    K += 2;
+  };
   const CyclicFit scanP = scan(true, pLo, pHi);
-  if (scanP.period > 0)
-    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
-      const BallbarRunInput& r = runs[ri];
-      for (std::size_t i = 0; i < r.n; ++i) {
-        const Sample& q = smp[ri][i];
-        const double ph = 2 * kPi * q.x / scanP.period;
-        res[ri][i] -= q.c * (scanP.alpha * std::sin(ph) + scanP.beta * std::cos(ph));
-      }
-    }
+  if (scanP.period > 0) {
+    addCyclic(true, scanP.period);
+    res.noalias() -= X.middleCols(K - 2, 2) * Eigen::Vector2d(scanP.alpha, scanP.beta);
+  }
   const CyclicFit scanQ = scan(false, qLo, qHi);
-  m.Lp = scanP.period;
-  m.Lq = scanQ.period;
-  for (auto& run : smp)
-    for (Sample& q : run) {
-      if (m.Lp > 0) {
-        q.sp = std::sin(2 * kPi * q.x / m.Lp);
-        q.cp = std::cos(2 * kPi * q.x / m.Lp);
-      }
-      if (m.Lq > 0) {
-        q.sq = std::sin(2 * kPi * q.y / m.Lq);
-        q.cq = std::cos(2 * kPi * q.y / m.Lq);
-      }
-    }
-  m.finish();
-  const Eigen::VectorXd coef = fit(m, true);
+  if (scanQ.period > 0) addCyclic(false, scanQ.period);
+  const Eigen::VectorXd coef = solveNormal(X, rows, nf, K, Gff, dev);
+  res = dev - X.leftCols(K) * coef;
   CyclicFit cycP, cycQ;
   {
-    int j = m.cycCol;
-    if (m.Lp > 0) {
-      cycP.period = m.Lp;
+    int j = lay.cyclic();
+    if (scanP.period > 0) {
+      cycP.period = scanP.period;
       cycP.amplitude = std::hypot(coef[j], coef[j + 1]);
       j += 2;
     }
-    if (m.Lq > 0) {
-      cycQ.period = m.Lq;
+    if (scanQ.period > 0) {
+      cycQ.period = scanQ.period;
       cycQ.amplitude = std::hypot(coef[j], coef[j + 1]);
     }
   }
@@ -425,26 +437,26 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
     // First axis reverses at 0 and 180 deg, the second at 90 and 270.
     double peak[4] = {0, 0, 0, 0};
     bool seen[4] = {false, false, false, false};
-    for (std::size_t i = 0; i < r.n; ++i) {
-      const double e = res[ri][i];
+    for (std::size_t k = off[ri]; k < off[ri + 1]; ++k) {
+      const double e = res[static_cast<Eigen::Index>(k)];
       sq += e * e;
       rlo = std::min(rlo, e);
       rhi = std::max(rhi, e);
-      const double a = smp[ri][i].a;
-      for (int k = 0; k < 4; ++k) {
-        // Angle travelled since reversal k (k * 90 deg), in the direction of travel.
-        double since = r.direction > 0 ? a - k * kPi / 2 : k * kPi / 2 - a;
+      const double a = smp[k].a;
+      for (int j = 0; j < 4; ++j) {
+        // Angle travelled since reversal j (j * 90 deg), in the direction of travel.
+        double since = r.direction > 0 ? a - j * kPi / 2 : j * kPi / 2 - a;
         if (since < 0) since += 2 * kPi;
         if (since <= window) {
-          seen[k] = true;
-          peak[k] = std::max(peak[k], std::fabs(e));
+          seen[j] = true;
+          peak[j] = std::max(peak[j], std::fabs(e));
         }
       }
     }
-    for (int k = 0; k < 4; ++k)
-      if (seen[k]) {
-        spikeSum[k % 2] += peak[k];
-        ++spikeCount[k % 2];
+    for (int j = 0; j < 4; ++j)
+      if (seen[j]) {
+        spikeSum[j % 2] += peak[j];
+        ++spikeCount[j % 2];
       }
   }
   const double resRms = std::sqrt(sq / static_cast<double>(total));
@@ -464,26 +476,26 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   const std::string& A = st.axes[0];
   const std::string& B = st.axes[1];
   const std::string UA = upper(A), UB = upper(B);
-  add("backlash_" + A + "_um", "Backlash " + UA, coef[kBacklashP] * 1000, "um", std::fabs(coef[kBacklashP]));
-  add("backlash_" + B + "_um", "Backlash " + UB, coef[kBacklashQ] * 1000, "um", std::fabs(coef[kBacklashQ]));
+  add("backlash_" + A + "_um", "Backlash " + UA, coef[lay.backlashP()] * 1000, "um", std::fabs(coef[lay.backlashP()]));
+  add("backlash_" + B + "_um", "Backlash " + UB, coef[lay.backlashQ()] * 1000, "um", std::fabs(coef[lay.backlashQ()]));
   const double spA = spikeCount[0] ? spikeSum[0] / spikeCount[0] : 0;
   const double spB = spikeCount[1] ? spikeSum[1] / spikeCount[1] : 0;
   add("reversal_spike_" + A + "_um", "Reversal spike " + UA, spA * 1000, "um", spA);
   add("reversal_spike_" + B + "_um", "Reversal spike " + UB, spB * 1000, "um", spB);
-  add("lateral_play_" + A + "_um", "Lateral play " + UA, coef[kLateralP] * 1000, "um", 0.5 * std::fabs(coef[kLateralP]));
-  add("lateral_play_" + B + "_um", "Lateral play " + UB, coef[kLateralQ] * 1000, "um", 0.5 * std::fabs(coef[kLateralQ]));
+  add("lateral_play_" + A + "_um", "Lateral play " + UA, coef[Layout::kLateralP] * 1000, "um", 0.5 * std::fabs(coef[Layout::kLateralP]));
+  add("lateral_play_" + B + "_um", "Lateral play " + UB, coef[Layout::kLateralQ] * 1000, "um", 0.5 * std::fabs(coef[Layout::kLateralQ]));
   add("cyclic_" + A + "_um", "Cyclic error " + UA, cycP.amplitude * 1000, "um", 2 * cycP.amplitude);
   add("cyclic_" + A + "_period_mm", "Cyclic period " + UA, cycP.period, "mm", 0);
   add("cyclic_" + B + "_um", "Cyclic error " + UB, cycQ.amplitude * 1000, "um", 2 * cycQ.amplitude);
   add("cyclic_" + B + "_period_mm", "Cyclic period " + UB, cycQ.period, "mm", 0);
-  const double servoA = m.servo ? coef[kServo] : 0;
+  const double servoA = lay.servo ? coef[Layout::kServo] : 0;
   add("servo_mismatch_ms", "Servo mismatch (" + UA + " lags " + UB + ")",
       st.feed > 0 ? 2 * servoA / st.feed * 1000 : 0, "ms", 2 * std::fabs(servoA));
-  add("squareness_um_per_m", "Squareness " + UA + UB, 2 * coef[kSquareness] / R * 1e6, "um/m",
-      2 * std::fabs(coef[kSquareness]));
-  add("scale_mismatch_ppm", "Scale mismatch " + UA + " - " + UB, 2 * coef[kScale] / R * 1e6, "ppm",
-      2 * std::fabs(coef[kScale]));
-  add("radius_error_um", "Radius error", coef[kRadius] * 1000, "um", 0);  // does not enter G
+  add("squareness_um_per_m", "Squareness " + UA + UB, 2 * coef[Layout::kSquareness] / R * 1e6, "um/m",
+      2 * std::fabs(coef[Layout::kSquareness]));
+  add("scale_mismatch_ppm", "Scale mismatch " + UA + " - " + UB, 2 * coef[Layout::kScale] / R * 1e6, "ppm",
+      2 * std::fabs(coef[Layout::kScale]));
+  add("radius_error_um", "Radius error", coef[Layout::kRadius] * 1000, "um", 0);  // does not enter G
   rep.diagnostics.back().pvUm = 0;
 
   rep.fit.residualRmsUm = resRms * 1000;

@@ -81,7 +81,7 @@ BallbarData ballbar(const Circle2& nominal, const double* x, const double* y, st
     double a = std::atan2(dy, dx) * 180.0 / std::numbers::pi;
     if (a < 0) a += 360.0;
     out.angleDeg[i] = a;
-    const double dev = std::hypot(dx, dy) - nominal.r;
+    const double dev = std::sqrt(dx * dx + dy * dy) - nominal.r;
     out.deviation[i] = dev;
     fmax = std::max(fmax, dev);
     fmin = std::min(fmin, dev);
@@ -94,7 +94,8 @@ BallbarData ballbar(const Circle2& nominal, const double* x, const double* y, st
     out.fig.lsq = *lsq;
     double rmax = -INFINITY, rmin = INFINITY;
     for (std::size_t i = 0; i < n; ++i) {
-      const double r = std::hypot(x[i] - lsq->cx, y[i] - lsq->cy);
+      const double ex = x[i] - lsq->cx, ey = y[i] - lsq->cy;
+      const double r = std::sqrt(ex * ex + ey * ey);
       rmax = std::max(rmax, r);
       rmin = std::min(rmin, r);
     }

@@ -32,6 +32,7 @@ Chebyshev exchange(const std::vector<double>& r, const std::vector<double>& cs, 
   auto phi = [&](std::size_t i) { return std::atan2(sn[i], cs[i]); };
   const std::size_t n = r.size();
   Chebyshev c;
+  double lastH = -1;
   for (int it = 0; it < 200; ++it) {
     Eigen::Matrix4d A;
     Eigen::Vector4d b;
@@ -63,6 +64,10 @@ Chebyshev exchange(const std::vector<double>& r, const std::vector<double>& cs, 
       }
     }
     if (worst <= std::fabs(c.h) * (1 + 1e-12) + 1e-15) return c;
+    // The levelled deviation grows at every exchange in exact arithmetic; once it
+    // stops growing the exchange only cycles through rounding-level ties.
+    if (std::fabs(c.h) <= lastH) return c;
+    lastH = std::fabs(c.h);
     // k lies between two neighbouring reference points (cyclically); it replaces the
     // one whose deviation has its sign, so that the signs still alternate.
     int j = 3;
@@ -90,11 +95,11 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
   std::vector<double> r(n), cs(n), sn(n);
   std::size_t ref[4] = {0, 0, 0, 0};
   bool haveRef = false;
-  double scale = 0;
+  double scale = 0, lastStep = INFINITY;
   for (int outer = 0; outer < 50; ++outer) {
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x[i] - cx, dy = y[i] - cy;
-      r[i] = std::hypot(dx, dy);
+      r[i] = std::sqrt(dx * dx + dy * dy);
       cs[i] = r[i] > 0 ? dx / r[i] : 1.0;
       sn[i] = r[i] > 0 ? dy / r[i] : 0.0;
     }
@@ -121,7 +126,11 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
     if (!c.ok) return out;
     cx += c.dx;
     cy += c.dy;
-    if (std::hypot(c.dx, c.dy) <= 1e-14 * std::max(scale, 1.0)) break;
+    // After a step d the linearisation leaves O(|d|^2 / R): a step below 1e-12 R
+    // leaves nothing a double can hold. Steps that stop shrinking are rounding noise.
+    const double step = std::hypot(c.dx, c.dy);
+    if (step <= 1e-12 * std::max(scale, 1.0) || (outer > 2 && step >= lastStep)) break;
+    lastStep = step;
   }
   double rin = INFINITY, rout = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
