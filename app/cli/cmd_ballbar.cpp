@@ -1,27 +1,67 @@
-// contourlab-cli ballbar SCENARIO.json --out DIR [--quiet]
-// Runs the circular test of the scenario (path type circular_test, or a full
-// circle for one direction) and writes DIR/ballbar.json (SPEC section 10,
-// docs/ballbar.md). The one-page ballbar.pdf needs Qt's PDF writer: the GUI's report
-// export makes it; the CLI writes the JSON and prints the diagnosis table.
+// contourlab-cli ballbar SCENARIO_OR_CAPTURE.json --out DIR [--quiet]
+// A scenario runs its circular test (path type circular_test, or a full circle for
+// one direction); a capture (a file with a "capture" object, SPEC section 10) holding
+// the directions one after the other is cut at its reversals and analysed the same
+// way. Writes DIR/ballbar.json (docs/ballbar.md) and prints the diagnosis table.
 #include <fstream>
 #include <iostream>
 
 #include "ballbar/circular_test.h"
+#include "capture/capture_file.h"
 #include "commands.h"
 #include "io/scenario_io.h"
 #include "util/error.h"
 
 namespace cl::cli {
 
+namespace {
+
+// A capture: its own "path" (a circular_test or a full circle) gives the test, else
+// the least-squares circle of the commanded positions does.
+analysis::CircularTestResult ballbarOfCapture(std::shared_ptr<JsonDoc> doc) {
+  const capture::LoadedCapture c = capture::readCaptureDoc(std::move(doc));
+  analysis::Recording rec;
+  rec.t = &c.data.t;
+  rec.ref = c.data.ref;
+  rec.pos = c.data.pos;
+  analysis::CircularTestSpec spec;
+  if (!c.path.is_null()) {
+    Scenario s;
+    s.path = c.path;
+    for (int a = 0; a < c.data.naxes; ++a) {
+      AxisSpec ax;
+      ax.name = std::string(1, "xyz"[a]);
+      s.axes.push_back(ax);
+    }
+    const JsonNode pathNode = c.doc->root().at("path");
+    spec = analysis::circularTestSpec(s, &pathNode);
+  } else {
+    spec = analysis::recordedCircleSpec(rec, c.doc->root().at("capture").loc());
+  }
+  const std::vector<int>& lines = c.data.line;
+  const std::string file = c.data.file;
+  return analysis::analyseRecordedCircularTest(spec, 0.0, rec, [&](std::size_t k) {
+    return SourceLoc{file, k < lines.size() ? lines[k] : 0, k < lines.size() ? 1 : 0};
+  });
+}
+
+}  // namespace
+
 int cmdBallbar(const Args& args) {
   ParsedArgs pa = parseArgs(args, {{"--out", true}, {"--quiet", false}});
-  if (pa.positional.size() != 1) return fail("usage: contourlab-cli ballbar SCENARIO.json --out DIR [--quiet]");
+  if (pa.positional.size() != 1)
+    return fail("usage: contourlab-cli ballbar SCENARIO_OR_CAPTURE.json --out DIR [--quiet]");
   if (!pa.has("--out")) return fail("ballbar: --out DIR is required");
   auto doc = JsonDoc::load(pa.positional[0]);
-  io::LoadedScenario ls = io::readScenario(*doc);
-  const JsonNode pathNode = doc->root().at("path");
-  const analysis::CircularTestSpec spec = analysis::circularTestSpec(ls.scenario, &pathNode);
-  const analysis::CircularTestResult r = analysis::runCircularTest(ls.scenario, spec);
+  analysis::CircularTestResult r;
+  if (doc->root().has("capture")) {
+    r = ballbarOfCapture(doc);
+  } else {
+    io::LoadedScenario ls = io::readScenario(*doc);
+    const JsonNode pathNode = doc->root().at("path");
+    const analysis::CircularTestSpec spec = analysis::circularTestSpec(ls.scenario, &pathNode);
+    r = analysis::runCircularTest(ls.scenario, spec);
+  }
   const Json j = analysis::ballbarJson(r);
   writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
     std::ofstream f(dir / "ballbar.json");

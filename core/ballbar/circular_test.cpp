@@ -1,5 +1,6 @@
 #include "ballbar/circular_test.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -44,20 +45,27 @@ geo::Vec3 point(const Json& v) {
   throw InputError({}, msg);
 }
 
+// A string member or its default (the reader has checked the types already).
+std::string text(const Json& j, const char* key, const char* def) {
+  if (!j.is_object()) return def;
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get_ref<const std::string&>() : std::string(def);
+}
+
 std::string dirName(int d) { return d > 0 ? "ccw" : "cw"; }
 
 }  // namespace
 
 CircularTestSpec circularTestSpec(const Scenario& s, const JsonNode* located) {
   const Json& path = s.path;
-  const std::string type = path.is_object() ? path.value("type", std::string()) : std::string();
+  const std::string type = text(path, "type", "");
   CircularTestSpec spec;
   if (type == "circular_test") {
     spec.center = point(path["center"]);
     spec.radius = number(path, type, "radius");
     spec.leadDeg = number(path, type, "lead_deg");
     spec.startDeg = number(path, type, "start_deg");
-    spec.plane = path.value("plane", std::string("XY"));
+    spec.plane = text(path, "plane", "XY");
     if (path.contains("directions"))
       for (const auto& d : path["directions"]) spec.directions.push_back(d.get<std::string>() == "cw" ? -1 : 1);
     else
@@ -142,24 +150,14 @@ CircularTestResult runCircularTest(const Scenario& s, const CircularTestSpec& sp
   return r;
 }
 
-void analyseCircularTest(CircularTestResult& r) {
+namespace {
+
+// The figures and diagnosis of runs whose data arcs are cut (runs[i].p, q).
+void analyseCut(CircularTestResult& r) {
   const CircularTestSpec& spec = r.spec;
-  const double lead = spec.ownPath ? 0.0 : spec.leadDeg * kDeg;
   const int a0 = spec.axis[0], a1 = spec.axis[1];
   std::vector<BallbarRunInput> in;
   for (CircularTestRun& run : r.runs) {
-    const Trace& tr = run.sim.trace;
-    run.p.clear();
-    run.q.clear();
-    run.p.reserve(tr.size());
-    run.q.reserve(tr.size());
-    // The data arc: the samples whose reference has travelled [lead, lead + 360 deg).
-    for (std::size_t k = 0; k < tr.size(); ++k) {
-      const double u = tr.refU[k] - lead;
-      if (u < 0 || u >= 2 * kPi) continue;
-      run.p.push_back(tr.pos[a0][k]);
-      run.q.push_back(tr.pos[a1][k]);
-    }
     BallbarRunInput b;
     b.direction = run.direction;
     b.p = run.p.data();
@@ -178,6 +176,139 @@ void analyseCircularTest(CircularTestResult& r) {
   } catch (const std::invalid_argument& e) {
     throw InputError({}, e.what());
   }
+}
+
+}  // namespace
+
+void analyseCircularTest(CircularTestResult& r) {
+  const CircularTestSpec& spec = r.spec;
+  const double lead = spec.ownPath ? 0.0 : spec.leadDeg * kDeg;
+  const int a0 = spec.axis[0], a1 = spec.axis[1];
+  for (CircularTestRun& run : r.runs) {
+    const Trace& tr = run.sim.trace;
+    run.p.clear();
+    run.q.clear();
+    run.p.reserve(tr.size());
+    run.q.reserve(tr.size());
+    // The data arc: the samples whose reference has travelled [lead, lead + 360 deg).
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      const double u = tr.refU[k] - lead;
+      if (u < 0 || u >= 2 * kPi) continue;
+      run.p.push_back(tr.pos[a0][k]);
+      run.q.push_back(tr.pos[a1][k]);
+    }
+  }
+  analyseCut(r);
+}
+
+CircularTestResult analyseRecordedCircularTest(const CircularTestSpec& spec, double feed, const Recording& rec,
+                                               const std::function<SourceLoc(std::size_t)>& locate) {
+  CircularTestResult r;
+  r.spec = spec;
+  const int a0 = spec.axis[0], a1 = spec.axis[1];
+  const std::vector<double>& rp = rec.ref[a0];
+  const std::vector<double>& rq = rec.ref[a1];
+  const std::size_t n = rec.size();
+  auto where = [&](std::size_t k) { return locate ? locate(k) : SourceLoc{}; };
+  if (n < 2 || rp.size() < n || rq.size() < n) throw InputError(where(0), "ballbar: the recording is empty");
+  // The commanded angle about the nominal centre, unwrapped.
+  const double cx = spec.center[a0], cy = spec.center[a1];
+  std::vector<double> th(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    th[k] = std::atan2(rq[k] - cy, rp[k] - cx);
+    if (k > 0) {
+      double d = th[k] - std::remainder(th[k - 1], 2 * kPi);
+      if (d > kPi) d -= 2 * kPi;
+      if (d < -kPi) d += 2 * kPi;
+      th[k] = th[k - 1] + d;
+    }
+  }
+  // Stretches of one direction between reversals: the angle has come back more than
+  // kHyst from its extreme (commanded positions that jitter at a standstill, e.g.
+  // quantised by the recorder, do not count as reversals).
+  constexpr double kHyst = 1e-3;
+  struct Stretch {
+    std::size_t from, to;
+    int dir;
+    double sweep;
+  };
+  std::vector<Stretch> stretches;
+  std::size_t from = 0, ext = 0;
+  int dir = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if (dir == 0) {
+      if (std::fabs(th[k] - th[from]) > kHyst) {
+        dir = th[k] > th[from] ? 1 : -1;
+        ext = k;
+      }
+    } else if ((th[k] - th[ext]) * dir > 0) {
+      ext = k;
+    } else if ((th[ext] - th[k]) * dir > kHyst) {
+      stretches.push_back({from, ext, dir, std::fabs(th[ext] - th[from])});
+      from = ext;
+      dir = -dir;
+      ext = k;
+    }
+  }
+  if (dir != 0) stretches.push_back({from, ext, dir, std::fabs(th[ext] - th[from])});
+  // The directions wanted: the spec's, else every one the recording moves in (more
+  // than 10 deg), in the order they come.
+  std::vector<int> wanted = spec.directions;
+  if (wanted.empty())
+    for (const Stretch& st : stretches)
+      if (st.sweep > 10 * kDeg && std::find(wanted.begin(), wanted.end(), st.dir) == wanted.end())
+        wanted.push_back(st.dir);
+  if (wanted.empty()) throw InputError(where(0), "ballbar: the commanded positions do not move around the circle");
+  double timeSum = 0;
+  for (int d : wanted) {
+    const Stretch* best = nullptr;
+    for (const Stretch& st : stretches)
+      if (st.dir == d && (!best || st.sweep > best->sweep)) best = &st;
+    if (!best) throw InputError(where(0), "ballbar: the recording holds no " + dirName(d) + " run");
+    if (best->sweep < 2 * kPi - 1e-6)
+      throw InputError(where(best->from), "ballbar: the " + dirName(d) + " run covers " +
+                                              formatSignificant(best->sweep / kDeg, 4) +
+                                              " deg; a circular test needs 360 deg in each direction");
+    // The middle 360 deg of the stretch.
+    const double lo = 0.5 * (best->sweep - 2 * kPi);
+    CircularTestRun run;
+    run.direction = d;
+    std::size_t first = n, last = 0;
+    for (std::size_t k = best->from; k <= best->to; ++k) {
+      const double travelled = (th[k] - th[best->from]) * d - lo;
+      if (travelled < 0 || travelled >= 2 * kPi) continue;
+      run.p.push_back(rec.pos[a0][k]);
+      run.q.push_back(rec.pos[a1][k]);
+      first = std::min(first, k);
+      last = k;
+    }
+    // Time of the data arc: its samples times their mean spacing (n samples, n - 1 steps).
+    if (rec.t && last > first)
+      timeSum += ((*rec.t)[last] - (*rec.t)[first]) * static_cast<double>(run.p.size()) /
+                 static_cast<double>(run.p.size() - 1);
+    r.runs.push_back(std::move(run));
+  }
+  r.feed = feed > 0 ? feed : timeSum > 0 ? 2 * kPi * spec.radius * static_cast<double>(wanted.size()) / timeSum : 0;
+  analyseCut(r);
+  return r;
+}
+
+CircularTestSpec recordedCircleSpec(const Recording& rec, const SourceLoc& where) {
+  const std::size_t n = rec.size();
+  const auto c = fitCircle(rec.ref[0].data(), rec.ref[1].data(), n);
+  if (!c) throw InputError(where, "ballbar: the commanded positions are not a circle (they lie on a line)");
+  double worst = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    worst = std::max(worst, std::fabs(std::hypot(rec.ref[0][k] - c->cx, rec.ref[1][k] - c->cy) - c->r));
+  // A recorder quantises: allow 1e-4 R and 1 um beside it.
+  if (worst > 1e-4 * c->r + 1e-3)
+    throw InputError(where, "ballbar: the commanded positions are not a circle: they depart from their "
+                            "least-squares circle (R " + formatSignificant(c->r, 6) + " mm) by up to " +
+                                formatSignificant(worst, 3) + " mm; give the capture a circular_test \"path\"");
+  CircularTestSpec spec;
+  spec.center = geo::Vec3(c->cx, c->cy, 0);
+  spec.radius = c->r;
+  return spec;
 }
 
 Json ballbarJson(const CircularTestResult& r) {

@@ -6,6 +6,7 @@
 // test. ballbarJson() is the ballbar.json of SPEC section 10.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,27 @@ std::unique_ptr<geo::Curve> circularTestArc(const CircularTestSpec& spec, int di
 CircularTestResult runCircularTest(const Scenario& s, const CircularTestSpec& spec, const SimOptions& opt = {});
 // The analysis part alone: cuts the data arcs out of runs[i].sim and analyses them.
 void analyseCircularTest(CircularTestResult& r);
+
+// A recording that holds the directions one after the other (a `run` of a
+// circular_test scenario, a capture): the commanded positions ref[axis] are split at
+// their reversals into one stretch per direction, and the data arc of each is the
+// middle 360 deg of its commanded travel (for a circular_test: [lead, lead + 360)).
+// pos[axis] are the actual positions, t the time stamps (s). feed <= 0: the mean
+// commanded speed over the data arcs. Throws InputError at locate(k) (k the first
+// sample of the offending stretch) when a direction covers less than 360 deg.
+struct Recording {
+  const std::vector<double>* t = nullptr;
+  const std::vector<double>* ref = nullptr;  // [3], indexed by axis
+  const std::vector<double>* pos = nullptr;  // [3]
+  std::size_t size() const { return t ? t->size() : 0; }
+};
+CircularTestResult analyseRecordedCircularTest(const CircularTestSpec& spec, double feed, const Recording& rec,
+                                               const std::function<SourceLoc(std::size_t)>& locate = {});
+
+// The test a recording describes when it has no path of its own: the least-squares
+// circle of the commanded positions in the XY plane, every direction the record
+// holds. Throws InputError at `where` when the commanded positions are not a circle.
+CircularTestSpec recordedCircleSpec(const Recording& rec, const SourceLoc& where);
 
 Json ballbarJson(const CircularTestResult& r);
 // The summary table the CLI prints.

@@ -1,0 +1,40 @@
+# cli.ballbar.capture_round_trip: CLI, CHECK (cli_value_check), PRESET, OUT.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}${err}")
+  endif()
+endfunction()
+run(${CLI} run ${PRESET} --out ${OUT}/run --quiet)
+run(${CLI} ballbar ${PRESET} --out ${OUT}/sim --quiet)
+file(READ ${PRESET} preset)
+string(JSON path GET "${preset}" path)
+file(WRITE ${OUT}/capture.json
+  "{\"name\": \"recorded\", \"capture\": {\"file\": \"run/trace.csv\", \"format\": \"trace\"}, \"path\": ${path}}\n")
+file(WRITE ${OUT}/capture_nopath.json
+  "{\"name\": \"recorded\", \"capture\": {\"file\": \"run/trace.csv\", \"format\": \"trace\"}}\n")
+run(${CLI} ballbar ${OUT}/capture.json --out ${OUT}/cap --quiet)
+run(${CLI} ballbar ${OUT}/capture_nopath.json --out ${OUT}/cap_nopath --quiet)
+file(READ ${OUT}/sim/ballbar.json sim)
+# The figures and the four injected errors agree to 0.1 % (the trace keeps 10
+# digits, the capture's feed is measured from its time stamps); the ranking is the same.
+set(keys G_b_um H_um runs/ccw/G_um runs/cw/G_um runs/ccw/F_max_um runs/cw/F_min_um
+    diagnostics/backlash_x_um diagnostics/servo_mismatch_ms diagnostics/squareness_um_per_m
+    diagnostics/scale_mismatch_ppm diagnostics/radius_error_um feed_mm_s)
+foreach(cap cap cap_nopath)
+  file(READ ${OUT}/${cap}/ballbar.json got)
+  foreach(key ${keys})
+    string(REPLACE "/" ";" parts ${key})
+    string(JSON want GET "${sim}" ${parts})
+    run(${CHECK} ${OUT}/${cap}/ballbar.json /${key} ${want} 1e-3)
+  endforeach()
+  foreach(i 0 1 2 3)
+    string(JSON a GET "${sim}" ranking ${i} key)
+    string(JSON b GET "${got}" ranking ${i} key)
+    if(NOT a STREQUAL b)
+      message(FATAL_ERROR "${cap}: ranking ${i} is ${b}, the simulated test's is ${a}")
+    endif()
+  endforeach()
+endforeach()
