@@ -7,6 +7,7 @@ find_package(QCustomPlotQt6 REQUIRED)
 if(CONTOURLAB_BUILD_VTK)
   add_subdirectory(view3d)
 endif()
+add_subdirectory(report)
 
 add_library(contourlab_widgets STATIC
   runner/run_types.h runner/mailbox.h runner/mailbox.cpp
@@ -47,7 +48,7 @@ set_target_properties(contourlab_widgets PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(contourlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(contourlab_widgets
   PUBLIC contourlab_core Qt6::Widgets
-  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg)
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg contourlab_report)
 target_compile_definitions(contourlab_widgets PRIVATE
   CONTOURLAB_VERSION="${PROJECT_VERSION}"
   CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

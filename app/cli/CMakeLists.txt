@@ -12,3 +12,9 @@ add_executable(contourlab-cli
 target_link_libraries(contourlab-cli PRIVATE contourlab_core)
 contourlab_warnings(contourlab-cli)
 install(TARGETS contourlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# ballbar.pdf: drawn by the QPainter-only report library (widgets/report) on an
+# offscreen QGuiApplication; without the GUI build the CLI writes ballbar.json only.
+if(CONTOURLAB_BUILD_GUI)
+  target_link_libraries(contourlab-cli PRIVATE contourlab_report)
+  target_compile_definitions(contourlab-cli PRIVATE CONTOURLAB_HAVE_REPORT=1)
+endif()

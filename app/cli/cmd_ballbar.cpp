@@ -2,7 +2,8 @@
 // A scenario runs its circular test (path type circular_test, or a full circle for
 // one direction); a capture (a file with a "capture" object, SPEC section 10) holding
 // the directions one after the other is cut at its reversals and analysed the same
-// way. Writes DIR/ballbar.json (docs/ballbar.md) and prints the diagnosis table.
+// way. Writes DIR/ballbar.json (docs/ballbar.md), the one-page DIR/ballbar.pdf (when
+// built with the GUI's Qt) and prints the diagnosis table.
 #include <fstream>
 #include <iostream>
 
@@ -11,6 +12,12 @@
 #include "commands.h"
 #include "io/scenario_io.h"
 #include "util/error.h"
+
+#ifdef CONTOURLAB_HAVE_REPORT
+#include <QGuiApplication>
+
+#include "report/ballbar_page.h"
+#endif
 
 namespace cl::cli {
 
@@ -45,6 +52,26 @@ analysis::CircularTestResult ballbarOfCapture(std::shared_ptr<JsonDoc> doc) {
   });
 }
 
+#ifdef CONTOURLAB_HAVE_REPORT
+// The one-page PDF, drawn with QPainter on an offscreen QGuiApplication (fonts need
+// one; no display is needed or used).
+void writePdf(const analysis::CircularTestResult& r, const std::string& title, const std::filesystem::path& file) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Qt's notes about the desktop session (XDG_RUNTIME_DIR and the like) mean nothing
+  // to a PDF; only real failures reach stderr.
+  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& msg) {
+    if (type == QtCriticalMsg || type == QtFatalMsg) std::cerr << "qt: " << msg.toStdString() << "\n";
+  });
+  static int argc = 1;
+  static char name[] = "contourlab-cli";
+  static char* argv[] = {name, nullptr};
+  if (!QGuiApplication::instance()) new QGuiApplication(argc, argv);  // lives until exit
+  QString err;
+  if (!report::writeBallbarPdf(r, QString::fromStdString(title), QString::fromStdString(file.string()), &err))
+    throw InputError({file.string(), 0, 0}, err.toStdString());
+}
+#endif
+
 }  // namespace
 
 int cmdBallbar(const Args& args) {
@@ -54,10 +81,13 @@ int cmdBallbar(const Args& args) {
   if (!pa.has("--out")) return fail("ballbar: --out DIR is required");
   auto doc = JsonDoc::load(pa.positional[0]);
   analysis::CircularTestResult r;
+  std::string title;
   if (doc->root().has("capture")) {
     r = ballbarOfCapture(doc);
+    title = doc->root().has("name") ? doc->root().at("name").string() : std::string();
   } else {
     io::LoadedScenario ls = io::readScenario(*doc);
+    title = ls.scenario.name;
     const JsonNode pathNode = doc->root().at("path");
     const analysis::CircularTestSpec spec = analysis::circularTestSpec(ls.scenario, &pathNode);
     r = analysis::runCircularTest(ls.scenario, spec);
@@ -67,6 +97,9 @@ int cmdBallbar(const Args& args) {
     std::ofstream f(dir / "ballbar.json");
     f << j.dump(2) << "\n";
     if (!f) throw InputError({pa.value("--out"), 0, 0}, "cannot write ballbar.json");
+#ifdef CONTOURLAB_HAVE_REPORT
+    writePdf(r, title.empty() ? "Circular test" : title, dir / "ballbar.pdf");
+#endif
   });
   if (!pa.has("--quiet")) std::cout << analysis::ballbarSummary(r);
   return 0;

@@ -356,6 +356,23 @@ Json ballbarJson(const CircularTestResult& r) {
   return j;
 }
 
+std::string diagnosisValueText(const Diagnosis& d, bool poorFit) {
+  // Printed to the resolution that means something in each unit (0.01 um, 1 us,
+  // 0.1 ppm or um/m, 1 um of period), so that noise-level digits do not show.
+  const double res = d.unit == "um" ? 0.01 : d.unit == "ms" ? 0.001 : d.unit == "mm" ? 0.001 : 0.1;
+  const double rounded = std::round(d.value / res) * res;
+  std::string v = rounded == 0 ? "0" : formatSignificant(rounded, 4);
+  if (poorFit) v += " (?)";
+  return v;
+}
+
+std::string diagnosisShareText(const Diagnosis& d) {
+  if (!(d.pvUm > 0)) return "-";
+  return d.shareOfG < 0.001 ? "< 0.1 %" : formatSignificant(100 * d.shareOfG, 3) + " %";
+}
+
+std::string directionName(int direction) { return dirName(direction); }
+
 std::string ballbarSummary(const CircularTestResult& r) {
   const BallbarReport& rep = r.report;
   std::ostringstream os;
@@ -370,17 +387,9 @@ std::string ballbarSummary(const CircularTestResult& r) {
   os << "G(b) " << um(rep.Gb) << " um, H " << um(rep.H) << " um\n";
   if (rep.fit.poor) os << "poor fit: " << rep.fit.note << "\n";
   os << "| diagnosis | value | unit | share of G(b) |\n|---|---|---|---|\n";
-  for (const Diagnosis* d : rep.ranked()) {
-    // Printed to the resolution that means something in each unit (0.01 um, 1 us,
-    // 0.1 ppm or um/m, 1 um of period), so that noise-level digits do not show.
-    const double res = d->unit == "um" ? 0.01 : d->unit == "ms" ? 0.001 : d->unit == "mm" ? 0.001 : 0.1;
-    const double rounded = std::round(d->value / res) * res;
-    std::string v = rounded == 0 ? "0" : formatSignificant(rounded, 4);
-    if (rep.fit.poor) v += " (?)";
-    std::string share = "-";
-    if (d->pvUm > 0) share = d->shareOfG < 0.001 ? "< 0.1 %" : formatSignificant(100 * d->shareOfG, 3) + " %";
-    os << "| " << d->label << " | " << v << " | " << d->unit << " | " << share << " |\n";
-  }
+  for (const Diagnosis* d : rep.ranked())
+    os << "| " << d->label << " | " << diagnosisValueText(*d, rep.fit.poor) << " | " << d->unit << " | "
+       << diagnosisShareText(*d) << " |\n";
   return os.str();
 }
 

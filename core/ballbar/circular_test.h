@@ -74,6 +74,14 @@ CircularTestResult analyseRecordedCircularTest(const CircularTestSpec& spec, dou
 CircularTestSpec recordedCircleSpec(const Recording& rec, const SourceLoc& where);
 
 Json ballbarJson(const CircularTestResult& r);
+// A diagnosis as every table prints it (CLI, PDF, GUI): the value to the resolution
+// that means something in its unit (0.01 um, 1 us, 0.1 ppm or um/m, 1 um of period),
+// "(?)" appended when the fit is poor; its share of G(b) ("12.3 %", "< 0.1 %", "-").
+std::string diagnosisValueText(const Diagnosis& d, bool poorFit);
+std::string diagnosisShareText(const Diagnosis& d);
+// "ccw" or "cw".
+std::string directionName(int direction);
+
 // The summary table the CLI prints.
 std::string ballbarSummary(const CircularTestResult& r);
 

@@ -40,3 +40,12 @@ add_test(NAME cli.ballbar.capture_round_trip
           -DPRESET=${PROJECT_SOURCE_DIR}/resources/scenarios/ballbar/combined.json
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/round_trip -P ${CMAKE_CURRENT_SOURCE_DIR}/round_trip.cmake)
 set_tests_properties(cli.ballbar.capture_round_trip PROPERTIES LABELS cli)
+
+# ballbar.pdf (built with the GUI's Qt): one A4 page with the figures of ballbar.json.
+if(CONTOURLAB_BUILD_GUI)
+  add_test(NAME cli.ballbar.pdf
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:contourlab-cli> -DCHECK=$<TARGET_FILE:cli_value_check>
+            -DSCENARIO=${PROJECT_SOURCE_DIR}/resources/scenarios/ballbar/combined.json
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pdf -P ${CMAKE_CURRENT_SOURCE_DIR}/pdf_check.cmake)
+  set_tests_properties(cli.ballbar.pdf PROPERTIES LABELS cli)
+endif()
