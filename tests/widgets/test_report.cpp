@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QProcess>
 #include <QRegularExpression>
+#include <QStandardPaths>
 
 #include "export/report_pdf.h"
+#include "plots/polar_plot.h"
+#include "util/format.h"
+#include "window/central_views.h"
 #include "runner/sim_runner.h"
 #include "widget_test_util.h"
 #include "window/main_window.h"
@@ -112,4 +117,36 @@ TEST(Report, UnwritableFileIsAnError) {
   r.title = "x";
   EXPECT_FALSE(writeReportPdf(r, "/nonexistent-folder/r.pdf", &err));
   EXPECT_TRUE(err.startsWith("cannot write /nonexistent-folder/r.pdf")) << err.toStdString();
+}
+
+TEST(Report, CircularTestReportHasTheBallbarPage) {
+  // File > Export report of the combined ballbar preset: after the run's pages the
+  // ballbar page (both directions, the figures, the ranked diagnosis), whose text
+  // holds the G(b) of the polar view's analysis.
+  MainWindow w{WindowOptions{false}};
+  w.show();
+  ASSERT_TRUE(w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/ballbar/combined.json"))));
+  ASSERT_TRUE(test::waitUntil([&] { return w.runner()->latest() && !w.runner()->busy(); }));
+  const QString file = test::tempDir() + "/ballbar_report.pdf";
+  QString err;
+  ASSERT_TRUE(w.exportReport(file, &err)) << err.toStdString();
+  const PolarPlot* polar = w.views()->polar();
+  ASSERT_TRUE(polar->circularTestResult().has_value());
+  const cl::analysis::BallbarReport& rep = polar->circularTestResult()->report;
+  const QByteArray pdf = readAll(file);
+  ASSERT_TRUE(pdf.startsWith("%PDF-"));
+  // Title and table page(s), the plots, and the ballbar page.
+  EXPECT_GE(pageCount(pdf), 3);
+  if (QStandardPaths::findExecutable("pdftotext").isEmpty()) GTEST_SKIP() << "pdftotext (poppler-utils) not installed";
+  QProcess p;
+  p.start("pdftotext", {"-layout", file, "-"});
+  ASSERT_TRUE(p.waitForFinished(30000));
+  const QString text = QString::fromUtf8(p.readAllStandardOutput());
+  EXPECT_TRUE(text.contains("Circular test: ")) << text.toStdString();
+  const QString gb = QString::fromStdString(cl::formatSignificant(rep.Gb * 1000, 3));
+  EXPECT_TRUE(text.contains("G(b) = " + gb + " µm")) << gb.toStdString() << "\n" << text.toStdString();
+  for (const char* label : {"Servo mismatch (X lags Y)", "Backlash X", "Squareness XY", "Scale mismatch X - Y"})
+    EXPECT_TRUE(text.contains(label)) << label;
+  // The ballbar page is the last one: its diagnosis comes after everything else.
+  EXPECT_GT(text.lastIndexOf("Scale mismatch X - Y"), text.lastIndexOf("Tracking error of each axis"));
 }

@@ -17,6 +17,7 @@
 #include "plots/series_plot.h"
 #include "plots/xy_plot.h"
 #include "plots/learning_plot.h"
+#include "report/ballbar_page.h"
 
 namespace cl::gui {
 
@@ -202,6 +203,13 @@ bool writeReportPdf(const Report& r, const QString& file, QString* error) {
     n = 0;
     for (const ReportFigure& f : r.figures)
       if (f.plot) drawFigure(flow, p, f, ++n);
+    for (const auto& page : r.pages) {
+      if (!page) continue;
+      flow.newPage();
+      p.save();
+      page(p, QRectF(0, 0, flow.width(), writer.height() - 30));
+      p.restore();
+    }
     flow.finish();
     p.end();
   }
@@ -264,9 +272,22 @@ Report runReport(const RunOutput& out, const ReportPlots& views, const QString& 
                                        .arg(views.xy->magnification(), 0, 'g', 4)});
   r.figures.push_back({views.contour, "Contour error against time: the real error and every compared estimate."});
   if (views.polar && views.polar->data())
-    r.figures.push_back({views.polar, "Polar (ballbar) view: radial deviation from the nominal circle against the "
-                                        "angle, magnified, with the ISO 230-4 style figures.", 1.35});  // taller than wide: the figures box sits above the disk
+    r.figures.push_back({views.polar, views.polar->circularTest()
+                                          ? "Polar (ballbar) view: radial deviation of both directions about their "
+                                            "least-squares circle against the angle, magnified, with the ISO 230-4 "
+                                            "figures (the diagnosis is on the ballbar page)."
+                                          : "Polar (ballbar) view: radial deviation from the nominal circle against the "
+                                            "angle, magnified, with the ISO 230-4 style figures.",
+                         1.35});  // taller than wide: the figures box sits above the disk
   r.figures.push_back({views.tracking, "Tracking error of each axis against time."});
+  // A circular test: the ballbar page of both directions, the same page the CLI's
+  // ballbar.pdf holds (a copy, so the report does not depend on the plot's life).
+  if (views.polar && views.polar->circularTest()) {
+    auto test = std::make_shared<const analysis::CircularTestResult>(*views.polar->circularTest());
+    const QString heading = "Circular test: " + r.title;
+    r.pages.push_back(
+        [test, heading](QPainter& p, const QRectF& area) { report::drawBallbarPage(p, area, *test, heading); });
+  }
   if (out.result.metrics.iterations.size() > 1)
     r.figures.push_back({views.learning, "Learning curve: peak and ISE of the contour error after each pass."});
   return r;

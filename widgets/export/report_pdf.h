@@ -5,9 +5,12 @@
 #pragma once
 
 #include <QDateTime>
+#include <QPainter>
+#include <QRectF>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <vector>
 
 #include "runner/run_types.h"
@@ -42,6 +45,9 @@ struct Report {
   QStringList paragraphs;  // plain text, one paragraph each
   std::vector<ReportTable> tables;
   std::vector<ReportFigure> figures;
+  // Whole pages after the figures, each drawn into the page's area (device units):
+  // the ballbar page of a circular test (report/ballbar_page.h).
+  std::vector<std::function<void(QPainter&, const QRectF&)>> pages;
 };
 
 // Writes the report to `file` atomically (nothing is left behind on failure). The
@@ -65,7 +71,9 @@ struct ReportPlots {
 // The report of one run as the window shows it: its title (empty: the scenario's
 // name), the scenario's description, the metrics table, and the plots that apply
 // to it (XY magnified, contour error, polar for circles, tracking errors, the
-// learning curve when there is more than one pass). The plots must show `out`.
+// learning curve when there is more than one pass), and for a circular test the
+// ballbar page (both directions, figures, ranked diagnosis) as the CLI's
+// ballbar.pdf prints it. The plots must show `out`.
 Report runReport(const RunOutput& out, const ReportPlots& plots, const QString& title = QString());
 
 }  // namespace cl::gui

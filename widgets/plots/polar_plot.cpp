@@ -2,11 +2,18 @@
 
 #include <qcustomplot.h>
 
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
 #include <cmath>
 #include <numbers>
 
 #include "plots/palette.h"
 #include "plots/thinning.h"
+#include "report/ballbar_page.h"
 
 namespace cl::gui {
 
@@ -17,6 +24,9 @@ constexpr double kZeroRing = 4.0;
 constexpr int kDivisions = 3;
 
 QString micro(double mm) { return QString::number(mm * 1000.0, 'g', 4) + " µm"; }
+QString q(const std::string& s) { return QString::fromStdString(s); }
+QString unitText(const std::string& u) { return q(u == "um" ? "µm" : u == "um/m" ? "µm/m" : u); }
+QString dirLabel(int d) { return d > 0 ? "ccw (counter-clockwise)" : "cw (clockwise)"; }
 
 }  // namespace
 
@@ -36,10 +46,47 @@ PolarPlot::PolarPlot(QWidget* parent) : PlotWidget("Polar (ballbar)", parent) {
     ax->grid()->setVisible(false);
   }
   buildGrid();
-  trace_ = new QCPCurve(plot_->xAxis, plot_->yAxis);
-  trace_->setPen(QPen(modelColor("actual"), 1.5));
-  trace_->setName("radial deviation");
+  for (QCPCurve*& c : trace_) {
+    c = new QCPCurve(plot_->xAxis, plot_->yAxis);
+    c->setPen(QPen(modelColor("actual"), 1.5));
+  }
+  trace_[0]->setName("radial deviation");
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+
+  // The diagnosis of a circular test beside the plot (hidden for other paths).
+  side_ = new QWidget(this);
+  auto* sl = new QVBoxLayout(side_);
+  sl->setContentsMargins(4, 4, 4, 4);
+  auto* head = new QLabel("Diagnosis (ranked by share of G(b))", side_);
+  QFont bold = head->font();
+  bold.setBold(true);
+  head->setFont(bold);
+  sl->addWidget(head);
+  notice_ = new QLabel(side_);
+  notice_->setWordWrap(true);
+  notice_->setStyleSheet("color: #b00000; font-weight: bold;");
+  notice_->hide();
+  sl->addWidget(notice_);
+  table_ = new QTableWidget(0, 4, side_);
+  table_->setHorizontalHeaderLabels({"diagnosis", "value", "unit", "share of G(b)"});
+  table_->verticalHeader()->setVisible(false);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  sl->addWidget(table_, 1);
+  side_->setMinimumWidth(330);
+  side_->setMaximumWidth(420);
+  side_->hide();
+  // The plot and the table side by side in the base class's layout.
+  if (auto* v = qobject_cast<QVBoxLayout*>(layout())) {
+    v->removeWidget(plot_);
+    auto* h = new QHBoxLayout;
+    h->setContentsMargins(0, 0, 0, 0);
+    h->addWidget(plot_, 1);
+    h->addWidget(side_);
+    v->addLayout(h);
+  }
   setMessage("no result yet");
 }
 
@@ -88,26 +135,122 @@ void PolarPlot::setResult(const RunOutputPtr& out) {
   out_ = out;
   hideCrosshair();
   data_.reset();
-  px_.clear();
-  py_.clear();
-  if (out_) {
+  test_.reset();
+  error_.clear();
+  figures_.clear();
+  for (int i = 0; i < 2; ++i) {
+    px_[i].clear();
+    py_[i].clear();
+  }
+  auto place = [this](int i, const std::vector<double>& angleDeg, const std::vector<double>& dr) {
+    px_[i].resize(dr.size());
+    py_[i].resize(dr.size());
+    for (std::size_t k = 0; k < dr.size(); ++k) {
+      const double a = angleDeg[k] * std::numbers::pi / 180;
+      const double rho = kZeroRing + dr[k] / division_;
+      px_[i][k] = rho * std::cos(a);
+      py_[i][k] = rho * std::sin(a);
+    }
+  };
+  const Json& path = out_ ? out_->scenario.path : Json();
+  const bool isTest = path.is_object() && path.contains("type") && path["type"] == "circular_test";
+  if (out_ && isTest) {
+    // Both directions of the run, cut at the reversal and analysed by the core.
+    try {
+      const analysis::CircularTestSpec spec = analysis::circularTestSpec(out_->scenario);
+      const Trace& tr = out_->result.trace;
+      analysis::Recording rec;
+      rec.t = &tr.t;
+      rec.ref = tr.ref;
+      rec.pos = tr.pos;
+      test_ = analysis::analyseRecordedCircularTest(spec, out_->scenario.feed.get("rate_mm_s"), rec);
+    } catch (const std::exception& e) {
+      error_ = QString::fromStdString(e.what());
+    }
+    if (test_) {
+      const analysis::BallbarReport& rep = test_->report;
+      data_ = rep.runs.front().data;
+      division_ = report::ballbarDivisionUm(*test_) * 1e-3;
+      std::vector<double> ang, dr;
+      QString runs;
+      for (std::size_t i = 0; i < test_->runs.size() && i < 2; ++i) {
+        report::deviationAboutLsq(*test_, i, ang, dr);
+        place(static_cast<int>(i), ang, dr);
+        const BallbarFigures& f = rep.runs[i].data.fig;
+        runs += QString("%1: G %2, F max / min %3 / %4\n")
+                    .arg(q(analysis::directionName(rep.runs[i].direction)), micro(f.circularDeviation),
+                         micro(f.radialDevMax), micro(f.radialDevMin));
+      }
+      figures_ = QString("Circular test: R %1 mm, centre (%2, %3) mm, feed %4 mm/s\n%5"
+                         "G(b) (both directions): %6\nH (circular hysteresis): %7\n"
+                         "dr about the LSQ circle of both, R %8 mm\nScale: %9 per division")
+                     .arg(test_->spec.radius, 0, 'g', 6)
+                     .arg(rep.nominal.cx, 0, 'g', 6)
+                     .arg(rep.nominal.cy, 0, 'g', 6)
+                     .arg(test_->feed, 0, 'g', 4)
+                     .arg(runs, micro(rep.Gb), micro(rep.H))
+                     .arg(rep.lsqBoth.r, 0, 'f', 6)
+                     .arg(micro(division_));
+    }
+  } else if (out_) {
     if (auto c = nominalCircle(out_->scenario.path, out_->referencePolyline)) {
       const Trace& tr = out_->result.trace;
       data_ = ballbar(*c, tr.pos[0].data(), tr.pos[1].data(), tr.size());
       const double peak = std::max(std::fabs(data_->fig.radialDevMax), std::fabs(data_->fig.radialDevMin));
       division_ = niceCeil(std::max(peak, 1e-7) / kDivisions);
-      px_.resize(tr.size());
-      py_.resize(tr.size());
-      for (std::size_t k = 0; k < tr.size(); ++k) {
-        const double a = data_->angleDeg[k] * std::numbers::pi / 180;
-        const double rho = kZeroRing + data_->deviation[k] / division_;
-        px_[k] = rho * std::cos(a);
-        py_[k] = rho * std::sin(a);
-      }
+      place(0, data_->angleDeg, data_->deviation);
+      const BallbarFigures& f = data_->fig;
+      figures_ = QString("Nominal circle: R = %1 mm, centre (%2, %3) mm\n"
+                         "Circular deviation G (LSQ centre): %4\n"
+                         "Radial deviation F max / min: %5 / %6\n"
+                         "Radial range: %7\n"
+                         "LSQ centre offset: %8\n"
+                         "Scale: %9 per division")
+                     .arg(f.nominal.r, 0, 'g', 6)
+                     .arg(f.nominal.cx, 0, 'g', 6)
+                     .arg(f.nominal.cy, 0, 'g', 6)
+                     .arg(micro(f.circularDeviation), micro(f.radialDevMax), micro(f.radialDevMin),
+                          micro(f.radialRange), micro(f.centreOffset), micro(division_));
     }
   }
+  fillDiagnosis();
   requestReplot();
 }
+
+void PolarPlot::fillDiagnosis() {
+  side_->setVisible(test_.has_value());
+  table_->setRowCount(0);
+  notice_->hide();
+  if (!test_) return;
+  const analysis::BallbarReport& rep = test_->report;
+  const auto ranked = rep.ranked();
+  table_->setRowCount(static_cast<int>(ranked.size()));
+  for (int r = 0; r < static_cast<int>(ranked.size()); ++r) {
+    const analysis::Diagnosis& d = *ranked[static_cast<std::size_t>(r)];
+    const QString cells[4] = {q(d.label), q(analysis::diagnosisValueText(d, rep.fit.poor)), unitText(d.unit),
+                              q(analysis::diagnosisShareText(d))};
+    for (int c = 0; c < 4; ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      item->setTextAlignment(c == 0 ? Qt::Alignment(Qt::AlignLeft | Qt::AlignVCenter)
+                                    : Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
+      item->setData(Qt::UserRole, q(d.key));
+      table_->setItem(r, c, item);
+    }
+  }
+  if (rep.fit.poor) {
+    notice_->setText("Poor fit: " + q(rep.fit.note) + ". Values marked (?) are not reliable.");
+    notice_->show();
+  }
+}
+
+int PolarPlot::directionCurves() const {
+  int n = 0;
+  for (const QCPCurve* c : trace_)
+    if (c->visible() && c->dataCount() > 0) ++n;
+  return n;
+}
+
+QString PolarPlot::poorFitNotice() const { return notice_->isVisibleTo(side_) ? notice_->text() : QString(); }
 
 void PolarPlot::rebuild(bool fit) {
   const double lim = kZeroRing + kDivisions + 1.0;
@@ -121,16 +264,43 @@ void PolarPlot::rebuild(bool fit) {
   for (QCPCurve* c : rings_) c->setVisible(on);
   for (QCPCurve* c : spokes_) c->setVisible(on);
   for (QCPAbstractItem* t : angleLabels_) t->setVisible(on);
-  trace_->setVisible(on);
   plot_->legend->setVisible(on);
   if (!data_) {
-    trace_->data()->clear();
-    setMessage(out_ ? "The path is not a circle: the polar (ballbar) view needs a circle or an arc\n"
-                      "(a G-code full circle or a NURBS circle counts)"
-                    : "no result yet");
+    for (QCPCurve* c : trace_) {
+      c->data()->clear();
+      c->setVisible(false);
+    }
+    setMessage(!out_ ? "no result yet"
+               : !error_.isEmpty()
+                   ? "The circular test cannot be analysed:\n" + error_
+                   : "The path is not a circle: the polar (ballbar) view needs a circle or an arc\n"
+                     "(a G-code full circle or a NURBS circle counts)");
     return;
   }
   setMessage(QString());
+  // Curves: one per direction of a circular test, else one.
+  zero_->setName(test_ ? "LSQ circle of both directions" : "nominal circle");
+  for (int i = 0; i < 2; ++i) {
+    const bool has = !px_[i].empty();
+    trace_[i]->setVisible(has);
+    if (!has) {
+      trace_[i]->data()->clear();
+      trace_[i]->removeFromLegend();
+      continue;
+    }
+    if (test_) {
+      const int d = test_->runs[static_cast<std::size_t>(i)].direction;
+      trace_[i]->setPen(QPen(report::directionColor(d), 1.5));
+      trace_[i]->setName(dirLabel(d));
+    } else {
+      trace_[i]->setPen(QPen(modelColor("actual"), 1.5));
+      trace_[i]->setName("radial deviation");
+    }
+    trace_[i]->addToLegend();
+    QVector<double> tx, ty;
+    thinXY(px_[i].data(), py_[i].data(), px_[i].size(), ppu, ppu, 0.5, tx, ty);
+    trace_[i]->setData(tx, ty);
+  }
   for (int i = -kDivisions; i <= kDivisions; ++i) {
     auto* t = new QCPItemText(plot_);
     t->setProperty("ringLabel", true);
@@ -141,7 +311,6 @@ void PolarPlot::rebuild(bool fit) {
     t->setColor(i == 0 ? QColor(60, 60, 60) : QColor(120, 120, 120));
     t->setSelectable(false);
   }
-  const BallbarFigures& f = data_->fig;
   auto* box = new QCPItemText(plot_);
   box->setProperty("ringLabel", true);
   box->position->setType(QCPItemPosition::ptAxisRectRatio);
@@ -152,20 +321,7 @@ void PolarPlot::rebuild(bool fit) {
   box->setBrush(QColor(255, 255, 255, 230));
   box->setPen(QPen(QColor(170, 170, 170)));
   box->setFont(QFont(font().family(), 9));
-  box->setText(QString("Nominal circle: R = %1 mm, centre (%2, %3) mm\n"
-                       "Circular deviation G (LSQ centre): %4\n"
-                       "Radial deviation F max / min: %5 / %6\n"
-                       "Radial range: %7\n"
-                       "LSQ centre offset: %8\n"
-                       "Scale: %9 per division")
-                   .arg(f.nominal.r, 0, 'g', 6)
-                   .arg(f.nominal.cx, 0, 'g', 6)
-                   .arg(f.nominal.cy, 0, 'g', 6)
-                   .arg(micro(f.circularDeviation), micro(f.radialDevMax), micro(f.radialDevMin),
-                        micro(f.radialRange), micro(f.centreOffset), micro(division_)));
-  QVector<double> tx, ty;
-  thinXY(px_.data(), py_.data(), px_.size(), ppu, ppu, 0.5, tx, ty);
-  trace_->setData(tx, ty);
+  box->setText(figures_);
 }
 
 QString PolarPlot::readout(double x, double y) const {
