@@ -120,15 +120,15 @@ SourceLoc JsonDoc::locOf(std::size_t offset) const {
 }
 
 SourceLoc JsonDoc::locOfValue(const std::string& pointer) const {
-  auto it = pos_.find(pointer);
-  if (it == pos_.end() || it->second.value == std::string::npos) return SourceLoc{fileName_, 0, 0};
-  return locOf(it->second.value);
+  const Pos p = find(pointer);
+  if (p.value == std::string::npos) return SourceLoc{fileName_, 0, 0};
+  return locOf(p.value);
 }
 
 SourceLoc JsonDoc::locOfKey(const std::string& pointer) const {
-  auto it = pos_.find(pointer);
-  if (it == pos_.end()) return SourceLoc{fileName_, 0, 0};
-  return locOf(it->second.key != std::string::npos ? it->second.key : it->second.value);
+  const Pos p = find(pointer);
+  if (p.value == std::string::npos && p.key == std::string::npos) return SourceLoc{fileName_, 0, 0};
+  return locOf(p.key != std::string::npos ? p.key : p.value);
 }
 
 namespace {
@@ -184,9 +184,131 @@ class PositionScanner {
     ++i;  // closing quote
     return out;
   }
+  void skipString() {  // at '"'
+    ++i;
+    while (i < text.size() && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
+    ++i;
+  }
+  // Skips one whole value starting at i (valid JSON), nested containers included.
+  void skipValue() {
+    int depth = 0;
+    do {
+      ws();
+      if (i >= text.size()) return;
+      const char c = text[i];
+      if (c == '"') {
+        skipString();
+      } else if (c == '{' || c == '[') {
+        ++depth;
+        ++i;
+      } else if (c == '}' || c == ']') {
+        --depth;
+        ++i;
+      } else if (c == ',' || c == ':') {
+        ++i;
+      } else {
+        while (i < text.size() && text[i] != ',' && text[i] != '}' && text[i] != ']' && text[i] != ' ' &&
+               text[i] != '\n' && text[i] != '\r' && text[i] != '\t')
+          ++i;
+      }
+    } while (depth > 0);
+  }
 };
 
+// RFC 6901 token -> key.
+std::string unescapePointerToken(std::string_view tok) {
+  std::string key;
+  for (std::size_t k = 0; k < tok.size(); ++k) {
+    if (tok[k] == '~' && k + 1 < tok.size()) {
+      key += tok[k + 1] == '1' ? '/' : '~';
+      ++k;
+    } else {
+      key += tok[k];
+    }
+  }
+  return key;
+}
+
 }  // namespace
+
+// Values inside arrays are not indexed up front (a path of a million points would
+// need millions of map entries): their place is found here, on demand, by walking
+// the text from the nearest indexed ancestor. Only messages ask for places, so the
+// cost (the bytes of that ancestor up to the value) is paid once per message.
+JsonDoc::Pos JsonDoc::find(const std::string& pointer) const {
+  if (auto it = pos_.find(pointer); it != pos_.end()) return it->second;
+  if (text_.empty()) return Pos{};
+  // Nearest indexed ancestor.
+  std::size_t cut = pointer.size();
+  Pos base;
+  bool found = false;
+  while (cut > 0) {
+    cut = pointer.rfind('/', cut - 1);
+    if (cut == std::string::npos) break;
+    if (auto it = pos_.find(pointer.substr(0, cut)); it != pos_.end()) {
+      base = it->second;
+      found = true;
+      break;
+    }
+    if (cut == 0) break;
+  }
+  if (!found || base.value == std::string::npos) return Pos{};
+  PositionScanner sc(text_);
+  sc.i = base.value;
+  Pos at = base;
+  std::size_t from = cut;  // pointer[from] == '/'
+  while (from < pointer.size()) {
+    std::size_t next = pointer.find('/', from + 1);
+    if (next == std::string::npos) next = pointer.size();
+    const std::string_view tok(pointer.data() + from + 1, next - from - 1);
+    from = next;
+    sc.ws();
+    if (sc.i >= text_.size()) return Pos{};
+    const char c = text_[sc.i];
+    if (c == '[') {
+      std::size_t n = 0;
+      for (char d : tok) {
+        if (d < '0' || d > '9') return Pos{};
+        n = n * 10 + static_cast<std::size_t>(d - '0');
+      }
+      ++sc.i;
+      for (std::size_t k = 0; k < n; ++k) {
+        sc.ws();
+        if (sc.i >= text_.size() || text_[sc.i] == ']') return Pos{};
+        sc.skipValue();
+        sc.ws();
+        if (sc.i < text_.size() && text_[sc.i] == ',') ++sc.i;
+      }
+      sc.ws();
+      if (sc.i >= text_.size() || text_[sc.i] == ']') return Pos{};
+      at = Pos{std::string::npos, sc.i};
+    } else if (c == '{') {
+      const std::string key = unescapePointerToken(tok);
+      ++sc.i;
+      bool hit = false;
+      while (!hit) {
+        sc.ws();
+        if (sc.i >= text_.size() || text_[sc.i] != '"') return Pos{};
+        const std::size_t keyOff = sc.i;
+        const std::string k = sc.readString();
+        sc.ws();
+        if (sc.i < text_.size() && text_[sc.i] == ':') ++sc.i;
+        sc.ws();
+        if (k == key) {
+          at = Pos{keyOff, sc.i};
+          hit = true;
+        } else {
+          sc.skipValue();
+          sc.ws();
+          if (sc.i < text_.size() && text_[sc.i] == ',') ++sc.i;
+        }
+      }
+    } else {
+      return Pos{};
+    }
+  }
+  return at;
+}
 
 void JsonDoc::buildLineStarts() {
   lineStarts_.assign(1, 0);
@@ -200,11 +322,14 @@ void JsonDoc::indexPositions() {
 
   PositionScanner sc(text_);
   // Iterative walk with an explicit stack of containers.
+  // Only values outside arrays are indexed (see find() for the rest); inArray
+  // counts the array frames on the stack.
   struct Frame {
     bool object;
     std::string pointer;
     std::size_t index = 0;
   };
+  int inArray = 0;
   std::vector<Frame> stack;
   std::string pendingPointer;  // pointer of the value about to be read
   std::size_t pendingKey = std::string::npos;
@@ -231,7 +356,7 @@ void JsonDoc::indexPositions() {
         sc.ws();
         if (sc.i < text_.size() && text_[sc.i] == ':') ++sc.i;
         sc.ws();
-        pendingPointer = stack.back().pointer + "/" + jsonPointerEscape(key);
+        if (inArray == 0) pendingPointer = stack.back().pointer + "/" + jsonPointerEscape(key);
         pendingKey = keyOff;
         continue;
       }
@@ -239,6 +364,7 @@ void JsonDoc::indexPositions() {
       continue;
     }
     if (c == '}' || c == ']') {
+      if (!stack.back().object) --inArray;
       stack.pop_back();
       ++sc.i;
       continue;
@@ -256,15 +382,14 @@ void JsonDoc::indexPositions() {
       ptr = pendingPointer;
       keyOff = pendingKey;
       pendingKey = std::string::npos;
-    } else {
-      ptr = stack.back().pointer + "/" + std::to_string(stack.back().index++);
     }
-    beginValue(ptr, keyOff);
+    if (inArray == 0) beginValue(ptr, keyOff);
     if (c == '{') {
       stack.push_back(Frame{true, ptr});
       ++sc.i;
     } else if (c == '[') {
       stack.push_back(Frame{false, ptr});
+      ++inArray;
       ++sc.i;
     } else if (c == '"') {
       sc.readString();

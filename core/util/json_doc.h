@@ -2,7 +2,8 @@
 // file, so that validation errors can say "error: FILE:LINE:COL: ...".
 //
 // nlohmann::json does the parsing; a small second pass over the (already valid)
-// text records the byte offset of every value and key by JSON pointer.
+// text records the byte offset of every value and key by JSON pointer, outside
+// arrays; a place inside an array is found on demand (one walk per message).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -91,6 +92,8 @@ class JsonDoc {
  private:
   void indexPositions();
   void buildLineStarts();
+  struct Pos;
+  Pos find(const std::string& pointer) const;
   Json json_;
   std::string text_;
   std::string fileName_;
