@@ -113,8 +113,13 @@ class ArcLengthTable {
     double halves = left + right;
     double diff = std::fabs(whole - halves);
     // 2e-14 relative is well above the rounding noise of a 16-term sum; the
-    // stored halves are then far below 1e-12 relative.
-    bool settled = diff <= 2e-14 * halves + 1e-300;
+    // stored halves are then far below 1e-12 relative. The nodes themselves carry
+    // the rounding of u: on an interval short against |u| (a million-piece spline
+    // on [0, 1]) the speed at a node is only known to ~eps |u| / (b - a) relative,
+    // and no subdivision gets below that, so that is the floor (it was what kept a
+    // 10^6-point B-spline refining every piece to its noise-floor depth).
+    const double uNoise = 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(a), std::fabs(b)) / (b - a);
+    bool settled = diff <= std::max(2e-14, uNoise) * halves + 1e-300;
     bool noiseFloor = depth >= 2 && diff > 0.5 * parentDiff;
     if (settled || noiseFloor || depth >= 30 || !std::isfinite(halves) || cut_.size() >= budget_) {
       cut_.push_back(m);

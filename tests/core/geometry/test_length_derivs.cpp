@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include "geometry/arc_length.h"
 
 #include "geo_test_util.h"
 
@@ -152,6 +155,41 @@ TEST(Dim, IsTwoOnlyWhenEveryPointHasZeroZ) {
   EXPECT_EQ(makeArc(s)->dim(), 2);
   s.rise = 1;
   EXPECT_EQ(makeArc(s)->dim(), 3);
+}
+
+}  // namespace
+}  // namespace cl::geo
+
+// Issue 15 item 5: a million-piece spline on [0, 1] refined every piece to its
+// noise-floor depth, because its speed at a quadrature node is only known to
+// ~eps |u| / h relative (the node's u is rounded, then scaled by 1/h into the piece).
+// The table must stop at that floor: a few cuts per piece, and still the exact total.
+namespace cl::geo {
+namespace {
+
+TEST(ArcLengthTableNoise, ShortPiecesFarFromZeroStopAtTheParameterResolution) {
+  const std::size_t n = 200000;
+  const double h = 1.0 / static_cast<double>(n);
+  std::vector<double> breaks(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) breaks[k] = static_cast<double>(k) * h;
+  breaks[n] = 1.0;
+  // speed(u) = f(t) / h with t the position inside piece k, as SplineCurve computes it.
+  std::size_t k = 0;
+  auto speed = [&](double u) {
+    while (k + 1 < n && u > breaks[k + 1]) ++k;
+    while (k > 0 && u < breaks[k]) --k;
+    const double hk = breaks[k + 1] - breaks[k];
+    const double t = (u - breaks[k]) / hk;
+    return (1.0 + 0.3 * t * t + 0.05 * std::sin(3.0 * t)) / hk;
+  };
+  detail::ArcLengthTable table;
+  table.build(speed, breaks);
+  // Each piece integrates to 1 + 0.1 + 0.05 (1 - cos 3) / 3 exactly.
+  const double perPiece = 1.1 + 0.05 * (1.0 - std::cos(3.0)) / 3.0;
+  EXPECT_NEAR(table.total(), perPiece * static_cast<double>(n), 1e-9 * perPiece * static_cast<double>(n));
+  // Two cuts per piece (the settled halves) plus some slack, not the 64 per piece
+  // of the refinement budget that the noise used to exhaust.
+  EXPECT_LE(table.memoryBytes(), 2 * sizeof(double) * 4 * (n + 1));
 }
 
 }  // namespace
