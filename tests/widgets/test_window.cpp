@@ -352,11 +352,6 @@ TEST(Window, PresetsAreScenariosOnlyAndErrorsAreReadableUntilTheNextSuccess) {
 }
 
 TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
-  // Issue 17 item 8 is not finished: the Machine and Control docks' X/Y/Z tab bars
-  // are 121 px wide at 1024x700 against their 123 px minimum (a fixed minimum on the
-  // tab widget pushes every form wider instead). Skipped, visibly, until that lands;
-  // remove this line with the fix.
-  GTEST_SKIP() << "issue 17.8: axis tab bars 2 px below their minimum at 1024x700";
   Shown s(QSize(1024, 700));
   for (const char* dock : {"path", "machine", "control", "cutting", "results"}) {
     ASSERT_TRUE(s.w.raiseDock(dock));

@@ -16,6 +16,7 @@
 #include "control/contour_controller.h"
 #include "document/scenario_document.h"
 #include "estimate/contour_estimator.h"
+#include "panels/axis_tabs.h"
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
@@ -35,6 +36,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   auto* lay = new QVBoxLayout(this);
 
   tabs_ = new QTabWidget(this);
+  fitAxisTabs(tabs_);
   const char* names[3] = {"X", "Y", "Z"};
   for (int a = 0; a < 3; ++a) {
     auto* page = new QWidget(tabs_);

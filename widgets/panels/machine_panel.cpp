@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "document/scenario_document.h"
+#include "panels/axis_tabs.h"
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
@@ -25,6 +26,7 @@ MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   connect(zAxis_, &QCheckBox::toggled, doc_, [this](bool on) { doc_->setAxisCount(on ? 3 : 2); });
 
   tabs_ = new QTabWidget(this);
+  fitAxisTabs(tabs_);
   lay->addWidget(tabs_);
   const char* names[3] = {"X", "Y", "Z"};
   for (int a = 0; a < 3; ++a) {
