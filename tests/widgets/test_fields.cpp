@@ -187,3 +187,26 @@ TEST(Fields, HelpTextsShowNoRawMarkdown) {
       EXPECT_FALSE(x->toolTip().contains('`')) << type << ": " << x->toolTip().toStdString();
   }
 }
+
+// The readout format of the Results table, the status line and the plots'
+// readouts (util/number_format.h), against the values it is meant for.
+TEST(Fields, ReadoutFormatIsPlainDecimalsWithFourSignificantDigits) {
+  const struct {
+    double v;
+    const char* text;
+  } table[] = {
+      {14.1494, "14.15"},     {7.94, "7.940"},          {0.0639891, "0.06399"},   {6.25e-05, "0.00006250"},
+      {132650, "132650"},     {1015, "1015"},           {500, "500"},             {-3.14159, "-3.142"},
+      {9.99996, "10.00"},     {999.96, "1000"},         {0.5, "0.5000"},          {0, "0"},
+      {1.6434e-08, "1.643×10⁻⁸"}, {6.0206e-28, "6.021×10⁻²⁸"}, {9.99996e-7, "1.000×10⁻⁶"}, {2.5e9, "2.500×10⁹"},
+      {2.5e12, "2.500×10¹²"}, {NAN, "–"},
+  };
+  for (const auto& row : table) EXPECT_EQ(formatReadout(row.v), QString::fromUtf8(row.text)) << row.v;
+  EXPECT_EQ(formatReadout(3.8247, 3), "3.82");
+  // No group separator and a point, whatever the desktop's locale.
+  const QLocale before;
+  QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+  EXPECT_EQ(formatReadout(12345.678), "12346");
+  EXPECT_EQ(formatReadout(1.5), "1.500");
+  QLocale::setDefault(before);
+}
