@@ -10,6 +10,10 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSlider>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -22,6 +26,7 @@
 #include "draw/draw_model.h"
 #include "draw/draw_tool.h"
 #include "export/report_pdf.h"
+#include "io/results_io.h"
 #include "io/scenario_io.h"
 #include "panels/model_picker.h"
 #include "panels/results_panel.h"
@@ -29,6 +34,7 @@
 #include "plots/polar_plot.h"
 #include "plots/xy_plot.h"
 #include "runner/sim_runner.h"
+#include "util/number_format.h"
 #include "widget_test_util.h"
 #include "window/central_views.h"
 #include "window/main_window.h"
@@ -120,9 +126,9 @@ TEST(Window, PaperNumbersShowBesideOursWithTheRatio) {
   EXPECT_FALSE(t->isColumnHidden(2));
   const double peak = w.runner()->latest()->metrics["contour_error"]["peak_mm"].get<double>();
   ASSERT_EQ(t->item(0, 0)->text(), "Contour error peak [µm]");
-  EXPECT_EQ(t->item(0, 1)->text(), QString::number(peak * 1000, 'g', 5));
+  EXPECT_EQ(t->item(0, 1)->text(), formatReadout(peak * 1000));
   EXPECT_EQ(t->item(0, 2)->text(), "500");
-  EXPECT_EQ(t->item(0, 3)->text(), QString::number(peak / 0.5, 'f', 3));
+  EXPECT_EQ(t->item(0, 3)->text(), formatReadout(peak / 0.5, 3));
   // A circle: the polar view has its ISO 230-4 style figures.
   ASSERT_TRUE(w.views()->polar()->data().has_value());
   EXPECT_GT(w.views()->polar()->data()->fig.radialRange, 0.0);
@@ -351,27 +357,60 @@ TEST(Window, PresetsAreScenariosOnlyAndErrorsAreReadableUntilTheNextSuccess) {
   EXPECT_TRUE(s.w.views()->banner().isEmpty());
 }
 
-TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
-  Shown s(QSize(1024, 700));
+namespace {
+
+// Issue 17.8 at the window's current size: with each dock raised, no visible
+// widget is narrower than its minimum size hint (spin, slider and combo arrows,
+// tab bars), and the raised dock's form fits the dock's width (only the height
+// scrolls: nothing is cut at the right edge).
+void expectNothingCut(MainWindow& w, const std::string& when) {
   for (const char* dock : {"path", "machine", "control", "cutting", "results"}) {
-    ASSERT_TRUE(s.w.raiseDock(dock));
+    ASSERT_TRUE(w.raiseDock(dock));
     QTest::qWait(30);
-    for (QWidget* c : s.w.findChildren<QWidget*>()) {
+    for (QWidget* c : w.findChildren<QWidget*>()) {
       if (!c->isVisible() || c->isWindow()) continue;
       // Qt's own dock title buttons are drawn smaller than their hint by Qt itself.
       if (c->objectName().startsWith("qt_dockwidget_")) continue;
-      // Contents of a scroll area may be cut by its viewport: that is scrolling.
       const QSize hint = c->minimumSizeHint();
       if (!hint.isValid()) continue;
-      EXPECT_GE(c->width(), hint.width()) << dock << ": " << c->metaObject()->className() << " '"
+      EXPECT_GE(c->width(), hint.width()) << when << ", " << dock << ": " << c->metaObject()->className() << " '"
                                           << c->objectName().toStdString() << "' " << c->width() << " < "
                                           << hint.width();
     }
+    auto* d = w.findChild<QDockWidget*>(QString("dock-") + dock);
+    ASSERT_TRUE(d);
+    auto* area = qobject_cast<QScrollArea*>(d->widget());
+    ASSERT_TRUE(area && area->widget());
+    EXPECT_LE(area->widget()->width(), area->viewport()->width()) << when << ", " << dock << ": the form is cut";
+    EXPECT_FALSE(area->horizontalScrollBar()->isVisible()) << when << ", " << dock;
   }
-  QTabBar* bar = s.w.views()->tabs()->tabBar();
+  QTabBar* bar = w.views()->tabs()->tabBar();
   const QRect last = bar->tabRect(bar->count() - 1);
-  EXPECT_LE(last.right(), bar->width()) << "the last tab is behind the scroll arrows";
-  EXPECT_GE(s.w.views()->width(), 480);
+  EXPECT_LE(last.right(), bar->width()) << when << ": the last tab is behind the scroll arrows";
+  EXPECT_GE(w.views()->width(), 480) << when;
+  // The magnification slider keeps a usable width (four decades by hand).
+  const QList<QSlider*> sliders = w.views()->findChildren<QSlider*>();
+  ASSERT_FALSE(sliders.isEmpty());
+  EXPECT_GE(sliders.front()->width(), 140) << when;
+}
+
+}  // namespace
+
+TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
+  Shown s(QSize(1024, 700));
+  expectNothingCut(s.w, "1024x700");
+  // Back at 1600 x 1000 the docks take their share again, without Reset layout.
+  s.w.resize(1600, 1000);
+  QTest::qWait(50);
+  expectNothingCut(s.w, "1600x1000 after 1024x700");
+  for (QDockWidget* d : s.w.findChildren<QDockWidget*>())
+    if (d->isVisible() && d->x() >= 0) {
+      EXPECT_GE(d->width(), 340) << "back at 1600x1000: " << d->objectName().toStdString();
+    }
+  // And down again: the plots keep their room.
+  s.w.resize(1024, 700);
+  QTest::qWait(50);
+  expectNothingCut(s.w, "1024x700 again");
   // View > Reset layout after a detour to 1600 x 1000 gives the docks their share.
   s.w.resize(1600, 1000);
   s.w.resetLayout();
@@ -380,6 +419,7 @@ TEST(Window, At1024x700EveryWidgetHasItsMinimumSizeAndEveryTabIsReachable) {
     if (d->isVisible()) {
       EXPECT_GE(d->width(), 230) << d->objectName().toStdString();
     }
+  expectNothingCut(s.w, "1600x1000 after Reset layout");
 }
 
 // One unit per quantity: the same labels and units whatever the size of the
@@ -457,4 +497,55 @@ TEST(Window, PolarTabSaysWhenThePathIsNotACircle) {
   // No empty ring scale: nothing drawn but the message.
   for (int i = 0; i < s.w.views()->polar()->customPlot()->plottableCount(); ++i)
     EXPECT_FALSE(s.w.views()->polar()->customPlot()->plottable(i)->visible()) << i;
+}
+
+
+// One number format on screen (issue 17.9): every Results row, on a paper
+// preset with estimators compared, reads in the readout format -- plain
+// decimals with four significant digits, no exponent, no group separator --
+// and its quantity carries its unit.
+TEST(Window, EveryResultsRowHasTheReadoutFormatAndItsUnit) {
+  Shown s(QSize(1600, 1000), "resources/scenarios/papers/seed001_table3_circle_estimators.json");
+  const RunOutputPtr out = s.w.runner()->latest();
+  ASSERT_TRUE(out);
+  const std::vector<MetricRow> rows = metricRows(*out);
+  QTableWidget* t = s.w.resultsPanel()->table();
+  ASSERT_EQ(t->rowCount(), static_cast<int>(rows.size()));
+  ASSERT_GT(rows.size(), 12u);
+  const QRegularExpression plain(QString::fromUtf8("^-?[0-9]+(\\.[0-9]+)?$|^-?[0-9]\\.[0-9]{3}×10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+$|^–$"));
+  // Unit of each kind of row, by its metrics key: errors in µm, ISE in mm², the
+  // path's length in mm (docs/gui.md "Units").
+  struct Rule {
+    const char* keyEnd;
+    const char* unit;
+  };
+  const Rule rules[] = {{"_mm2", "mm²"}, {"length_mm", "mm"}, {"_mm", "µm"}, {"_s", "s"}, {".rms", "u"}, {"samples", ""}};
+  for (int r = 0; r < t->rowCount(); ++r) {
+    const MetricRow& row = rows[static_cast<std::size_t>(r)];
+    const QString label = t->item(r, 0)->text();
+    bool ruled = false;
+    for (const Rule& rule : rules) {
+      if (!QString::fromStdString(row.key).endsWith(rule.keyEnd)) continue;
+      ruled = true;
+      if (*rule.unit) {
+        EXPECT_TRUE(label.endsWith(QString::fromUtf8(" [") + QString::fromUtf8(rule.unit) + "]"))
+            << row.key << ": " << label.toStdString();
+      } else {
+        EXPECT_FALSE(label.contains('[')) << label.toStdString();
+      }
+      break;
+    }
+    EXPECT_TRUE(ruled) << "no unit rule for " << row.key;
+    for (int c = 1; c < 4; ++c) {
+      if (t->isColumnHidden(c) || !t->item(r, c) || t->item(r, c)->text().isEmpty()) continue;
+      const QString v = t->item(r, c)->text();
+      EXPECT_TRUE(plain.match(v).hasMatch()) << row.key << " column " << c << ": " << v.toStdString();
+      EXPECT_FALSE(v.contains('e') || v.contains(',')) << v.toStdString();
+    }
+    // Ours is the metric in the row's unit, in that format.
+    const Json* m = io::metricAt(out->metrics, row.key);
+    if (m && m->is_number()) {
+      EXPECT_EQ(t->item(r, 1)->text(), formatReadout(m->get<double>() * row.scale)) << row.key;
+    }
+  }
 }

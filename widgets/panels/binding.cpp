@@ -4,6 +4,7 @@
 #include <QVBoxLayout>
 
 #include "document/scenario_document.h"
+#include "panels/compact.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
 
@@ -13,6 +14,7 @@ ParamForm* addBoundForm(QBoxLayout* layout, QWidget* parent, const QString& titl
                         ScenarioDocument* doc, const Target& t) {
   auto* box = new QGroupBox(title, parent);
   auto* bl = new QVBoxLayout(box);
+  compactMargins(bl);
   auto* form = new ParamForm(desc, box);
   bl->addWidget(form);
   layout->addWidget(box);

@@ -16,7 +16,7 @@
 #include "control/contour_controller.h"
 #include "document/scenario_document.h"
 #include "estimate/contour_estimator.h"
-#include "panels/axis_tabs.h"
+#include "panels/compact.h"
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
@@ -34,6 +34,7 @@ constexpr const char* kNeuro = "neuro";
 ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
 
   tabs_ = new QTabWidget(this);
   fitAxisTabs(tabs_);
@@ -41,6 +42,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   for (int a = 0; a < 3; ++a) {
     auto* page = new QWidget(tabs_);
     auto* pl = new QVBoxLayout(page);
+    compactMargins(pl);
     auto* picker = new ModelPicker(axisControllerDescs(), QString(), page);
     pl->addWidget(picker);
     pl->addStretch(1);
@@ -50,13 +52,16 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   }
   auto* axisBox = new QGroupBox("Axis controllers", this);
   auto* al = new QVBoxLayout(axisBox);
+  compactMargins(al);
   al->addWidget(tabs_);
   lay->addWidget(axisBox);
 
   // "Estimator", as the messages that ask for one name it ("pick one under
   // Control > Estimator").
-  auto* estBox = new QGroupBox("Estimator (contour-error model in the loop)", this);
+  auto* estBox = new QGroupBox("Estimator (in the loop)", this);
+  estBox->setToolTip("The contour-error model the contour controller uses in the loop");
   auto* el = new QVBoxLayout(estBox);
+  compactMargins(el);
   estimator_ = new ModelPicker(estimatorDescs(), "None", estBox);
   el->addWidget(estimator_);
   lay->addWidget(estBox);
@@ -64,6 +69,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
 
   auto* ccBox = new QGroupBox("Contour controller", this);
   auto* cl = new QVBoxLayout(ccBox);
+  compactMargins(cl);
   contour_ = new ModelPicker(contourControllerDescs(), QString(), ccBox);
   cl->addWidget(contour_);
   lay->addWidget(ccBox);
@@ -72,6 +78,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   if (findModel(contourControllerDescs(), kNeuro)) {
     nnBox_ = new QGroupBox("Neural network training", this);
     auto* nl = new QFormLayout(nnBox_);
+    compactMargins(nl);
     nnHint_ = new QLabel(QString("Choose %1 as the contour controller above to train its network.")
                              .arg(QString::fromStdString(findModel(contourControllerDescs(), kNeuro)->label)),
                          nnBox_);
@@ -91,6 +98,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
 
   auto* cmpBox = new QGroupBox("Estimators compared on every run", this);
   auto* ml = new QVBoxLayout(cmpBox);
+  compactMargins(ml);
   compare_ = new QListWidget(cmpBox);
   for (const ModelDesc* d : estimatorDescs()) {
     auto* item = new QListWidgetItem(QString::fromStdString(d->label), compare_);

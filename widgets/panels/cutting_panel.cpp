@@ -12,6 +12,7 @@
 #include "cutting/cutting_disturbance.h"
 #include "cutting/end_mill.h"
 #include "document/scenario_document.h"
+#include "panels/compact.h"
 #include "panels/param_form.h"
 #include "plots/palette.h"
 #include "plots/series_plot.h"
@@ -57,12 +58,14 @@ CuttingPanel::CuttingPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   // coefficients identified there, 4047 N/mm^2 and 0.5076.
   draft_ = Json{{"kt_n_per_mm2", 4047.0}, {"kr", 0.5076}};
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
   apply_ = new QCheckBox("Apply the cutting force in the simulation", this);
   apply_->setToolTip("<p>On: the scenario's <code>disturbance.cutting</code> is this cut, and its force (at the "
                      "current feed) loads the X/Y drives in every run (see <code>docs/cutting.md</code>).</p>");
   lay->addWidget(apply_);
   auto* box = new QGroupBox("End mill and cut (seed 003)", this);
   auto* bl = new QVBoxLayout(box);
+  compactMargins(bl);
   auto* docLabel = new QLabel(helpHtml(cuttingDisturbanceDesc().doc), box);
   docLabel->setTextFormat(Qt::RichText);
   docLabel->setWordWrap(true);
@@ -138,15 +141,17 @@ void CuttingPanel::updateForces() {
       fy.push_back(f.f.fy);
       fr.push_back(f.f.resultant());
     }
+    // Short names: the legend sits in one row above the plot, which has to fit
+    // a dock of a 1024 px window; the summary says what x and y are.
     std::vector<Series> lines;
-    lines.push_back({"F_x (feed)", modelColor("x"), fx});
-    lines.push_back({"F_y (normal)", modelColor("y"), fy});
+    lines.push_back({"F_x", modelColor("x"), fx});
+    lines.push_back({"F_y", modelColor("y"), fy});
     lines.push_back({"|F|", modelColor("real"), fr, Qt::DashLine, 1.3});
     plot_->setSeries(std::move(t), std::move(lines), "force [N]");
     // Feed in mm/s, as everywhere else in the window (the paper's mm/min is the
     // model's input only).
     summary_->setText(QString("At the scenario's feed %1 mm/s (%2 mm/tooth): K_T %3 N/mm², K_R %4; "
-                              "mean force F_x %5 N, F_y %6 N.")
+                              "mean force F_x %5 N (along the feed), F_y %6 N (normal to it).")
                           .arg(formatNumber(feedMmS, 4), formatNumber(c.feedPerToothMm(), 3),
                                formatNumber(k.ktNmm2, 5), formatNumber(k.kr, 4))
                           .arg(avg.fx, 0, 'f', 2)

@@ -7,7 +7,7 @@
 #include <QVBoxLayout>
 
 #include "document/scenario_document.h"
-#include "panels/axis_tabs.h"
+#include "panels/compact.h"
 #include "panels/binding.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
@@ -20,6 +20,7 @@ namespace cl::gui {
 MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
   zAxis_ = new QCheckBox("Z axis (3-axis machine)", this);
   zAxis_->setToolTip("A third axis for 3-D paths; it starts as a copy of the Y axis");
   lay->addWidget(zAxis_);
@@ -32,13 +33,16 @@ MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   for (int a = 0; a < 3; ++a) {
     auto* page = new QWidget(tabs_);
     auto* pl = new QVBoxLayout(page);
+    compactMargins(pl);
     auto* plantBox = new QGroupBox("Drive (plant)", page);
     auto* bl = new QVBoxLayout(plantBox);
+    compactMargins(bl);
     auto* picker = new ModelPicker(plantDescs(), QString(), plantBox);
     bl->addWidget(picker);
     pl->addWidget(plantBox);
     auto* impBox = new QGroupBox("Imperfections", page);
     auto* il = new QVBoxLayout(impBox);
+    compactMargins(il);
     auto* imp = new ParamForm(imperfectionsDesc(), impBox);
     il->addWidget(imp);
     pl->addWidget(impBox);

@@ -6,6 +6,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "panels/compact.h"
 #include "panels/param_form.h"
 #include "util/help_text.h"
 
@@ -16,6 +17,7 @@ ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& non
   lay_ = new QVBoxLayout(this);
   lay_->setContentsMargins(0, 0, 0, 0);
   combo_ = new QComboBox(this);
+  shrinkableCombo(combo_);
   if (hasNone_) combo_->addItem(noneLabel, QString("none"));
   for (const ModelDesc* d : table_)
     combo_->addItem(QString::fromStdString(d->label), QString::fromStdString(d->type));

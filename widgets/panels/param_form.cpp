@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "panels/compact.h"
 #include "panels/points_editor.h"
 #include "panels/slider_spin.h"
 #include "util/field_error.h"
@@ -157,7 +158,7 @@ ParamForm::ParamForm(const ModelDesc& desc, QWidget* parent) : QWidget(parent), 
     field = holder;
     auto* label = new QLabel(labelFor(p), this);
     label->setWordWrap(true);
-    label->setMinimumWidth(125);
+    label->setMinimumWidth(96);
     label->setToolTip(tooltipFor(p));
     if (p.required) {
       // Must be given in a scenario file (no default): shown in bold.
@@ -215,6 +216,7 @@ QWidget* ParamForm::makeEditor(const ParamDesc& p) {
     }
     case ParamKind::Choice: {
       auto* e = new QComboBox(this);
+      shrinkableCombo(e, 8);
       for (const auto& c : p.choices) e->addItem(qs(c));
       e->setCurrentText(qs(p.defText));
       connect(e, &QComboBox::currentTextChanged, this, [this, key](const QString& v) { emit textEdited(key, v); });

@@ -19,6 +19,7 @@
 #include "draw/draw_tool.h"
 #include "geometry/path_json.h"
 #include "panels/binding.h"
+#include "panels/compact.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
 #include "util/number_format.h"
@@ -38,9 +39,11 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
     : QWidget(parent), doc_(doc), draw_(draw), tool_(tool) {
   useNumericLocale(this);
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
 
   auto* pathBox = new QGroupBox("Path", this);
   auto* pl = new QVBoxLayout(pathBox);
+  compactMargins(pl);
   picker_ = new ModelPicker(pathTypeDescs(), QString(), pathBox);
   pl->addWidget(picker_);
   auto* load = new QPushButton("Load G-code / DXF / CSV…", pathBox);
@@ -68,12 +71,14 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
 
   auto* drawBox = new QGroupBox("Draw", this);
   auto* dl = new QFormLayout(drawBox);
+  compactMargins(dl);
   drawBtn_ = new QPushButton("Draw in the XY plot", drawBox);
   drawBtn_->setCheckable(true);
   drawBtn_->setToolTip("Click to add control points, drag to move them, right-click (or Delete) to remove; "
                        "Shift+click inserts into the nearest segment. Ctrl+Z undoes.");
   dl->addRow(drawBtn_);
   drawKind_ = new QComboBox(drawBox);
+  shrinkableCombo(drawKind_, 8);
   drawKind_->addItem("Polyline", "polyline");
   drawKind_->addItem("Bezier", "bezier");
   drawKind_->addItem("B-spline (cubic)", "bspline");

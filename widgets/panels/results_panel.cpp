@@ -10,7 +10,9 @@
 #include <set>
 
 #include "io/results_io.h"
+#include "panels/compact.h"
 #include "plots/palette.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -18,10 +20,9 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-QString num(double v) {
-  if (!std::isfinite(v)) return "–";
-  return QString::number(v, 'g', 5);
-}
+// Every number of the table in the window's one readout format (4 significant
+// digits, plain decimals; util/number_format.h).
+QString num(double v) { return formatReadout(v, 4); }
 
 bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -90,6 +91,7 @@ std::vector<MetricRow> metricRows(const RunOutput& out) {
 
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
   header_ = new QLabel("No result yet.", this);
   header_->setWordWrap(true);
   lay->addWidget(header_);
@@ -98,9 +100,13 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   paperNote_->setVisible(false);
   lay->addWidget(paperNote_);
   table_ = new QTableWidget(0, 4, this);
-  table_->setHorizontalHeaderLabels({"Quantity", "Ours", "Paper", "Ours/paper"});
+  table_->setHorizontalHeaderLabels({"Quantity", "Ours", "Paper", "Ratio"});
+  table_->horizontalHeaderItem(3)->setToolTip("Ours / paper");
   table_->setWordWrap(true);
   table_->verticalHeader()->setVisible(false);
+  // A quantity wraps onto as many lines as a narrow dock needs, never "...".
+  table_->setTextElideMode(Qt::ElideNone);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -126,7 +132,9 @@ void ResultsPanel::setStale(const QString& why) {
 void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
   if (!out) return;
   title_ = title.isEmpty() ? qs(out->scenario.name) : title;
-  details_ = QString("%1 samples, simulated in %2 ms").arg(out->result.metrics.samples).arg(out->simulateMs, 0, 'f', 1);
+  details_ = QString("%1 samples, simulated in %2 ms")
+                 .arg(out->result.metrics.samples)
+                 .arg(formatReadout(out->simulateMs, 3));
   stale_.clear();
   showHeader();
   const Json& paper = out->scenario.paper;
@@ -156,7 +164,7 @@ void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
     if (hasPaper && paper["values"].contains(row.key) && paper["values"][row.key].is_number()) {
       const double p = paper["values"][row.key].get<double>();
       pv = num(p * row.scale);
-      ratio = p != 0 && std::isfinite(ov) ? QString::number(ov / p, 'f', 3) : QString("–");
+      ratio = p != 0 && std::isfinite(ov) ? formatReadout(ov / p, 3) : QString("–");
     }
     auto* pi = new QTableWidgetItem(pv);
     pi->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "plots/series_plot.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -71,9 +72,7 @@ QString LearningPlot::readout(double x, double y) const {
   const PassMetrics& p = passes_[static_cast<std::size_t>(pass - 1)];
   return QString("pass %1\npeak %2 %3\nISE %4 mm²")
       .arg(pass)
-      .arg(p.contour.peak * scale_, 0, 'g', 5)
-      .arg(unit_)
-      .arg(p.contour.ise, 0, 'g', 5);
+      .arg(formatReadout(p.contour.peak * scale_), unit_, formatReadout(p.contour.ise));
 }
 
 }  // namespace cl::gui

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/number_format.h"
+
 namespace cl::gui {
 
 PlotWidget::PlotWidget(const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
@@ -138,7 +140,7 @@ void PlotWidget::setMessage(const QString& text) {
 }
 
 QString PlotWidget::readout(double x, double y) const {
-  return QString("x = %1\ny = %2").arg(x, 0, 'g', 6).arg(y, 0, 'g', 6);
+  return QString("x = %1\ny = %2").arg(formatReadout(x, 6), formatReadout(y, 6));
 }
 
 int PlotWidget::plottedPoints() const {

@@ -8,6 +8,7 @@
 
 #include "plots/palette.h"
 #include "plots/thinning.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -96,7 +97,7 @@ QString SeriesPlot::readout(double x, double y) const {
   QString s = QString("t = %1 s").arg(x_[k], 0, 'f', 4);
   for (const Series& se : series_)
     if (k < se.y.size())
-      s += QString("\n%1: %2%3").arg(se.name).arg(se.y[k], 0, 'g', 5).arg(unit_.isEmpty() ? QString() : " " + unit_);
+      s += QString("\n%1: %2%3").arg(se.name, formatReadout(se.y[k]), unit_.isEmpty() ? QString() : " " + unit_);
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include "plots/palette.h"
 #include "plots/thinning.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -232,7 +233,7 @@ QString XyPlot::readout(double x, double y) const {
   if (pxDist > 30) return s;
   return s + QString("\nsample t = %1 s\ncontour error %2 µm")
                  .arg(tr.t[best], 0, 'f', 3)
-                 .arg(tr.epsRealSigned[best] * 1000.0, 0, 'g', 4);
+                 .arg(formatReadout(tr.epsRealSigned[best] * 1000.0));
 }
 
 }  // namespace cl::gui

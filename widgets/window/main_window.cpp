@@ -1,15 +1,18 @@
 #include "window/main_window.h"
 
 #include <QCloseEvent>
+#include <QResizeEvent>
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QUrl>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "document/scenario_document.h"
 #include "draw/draw_model.h"
@@ -26,6 +29,7 @@
 #include "window/presets.h"
 #include "window/run_status.h"
 #include "window/scenario_title.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -34,15 +38,43 @@ namespace {
 // Long runs show a progress bar; short ones (live tuning) never flash one.
 constexpr int kProgressDelayMs = 300;
 
+// A dock's scroll area asks for the width of its form (plus the vertical
+// scroll bar), so a dock is never narrower than what it holds: nothing is cut
+// off at the right edge (spin and combo arrows, sliders), and only the height
+// scrolls. Forms change with the model picked, so the hint follows them.
+class DockScroll : public QScrollArea {
+ public:
+  explicit DockScroll(QWidget* parent) : QScrollArea(parent) {}
+  QSize minimumSizeHint() const override {
+    const QWidget* w = widget();
+    if (!w) return QScrollArea::minimumSizeHint();
+    return {w->minimumSizeHint().width() + chrome(), std::min(w->minimumSizeHint().height(), 120)};
+  }
+  QSize sizeHint() const override {
+    const QWidget* w = widget();
+    if (!w) return QScrollArea::sizeHint();
+    return {w->sizeHint().width() + chrome(), w->sizeHint().height()};
+  }
+  bool eventFilter(QObject* o, QEvent* e) override {
+    if (o == widget() && e->type() == QEvent::LayoutRequest) updateGeometry();
+    return QScrollArea::eventFilter(o, e);
+  }
+
+ private:
+  int chrome() const { return verticalScrollBar()->sizeHint().width() + 2 * frameWidth(); }
+};
+
 QDockWidget* makeDock(QMainWindow* w, const QString& title, const QString& name, QWidget* content) {
   auto* dock = new QDockWidget(title, w);
   dock->setObjectName(name);
-  auto* scroll = new QScrollArea(dock);
+  auto* scroll = new DockScroll(dock);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  // A form wider than the dock scrolls instead of being cut off (1024 x 700).
+  // The dock is as wide as its form (DockScroll); a floating dock made smaller
+  // than that by hand still scrolls instead of cutting.
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   scroll->setWidget(content);
+  content->installEventFilter(scroll);
   dock->setWidget(scroll);
   return dock;
 }
@@ -65,6 +97,7 @@ MainWindow::MainWindow(const WindowOptions& opt, QWidget* parent)
   statusBar()->setSizeGripEnabled(true);
 
   buildDocks();
+  installEventFilter(this);  // separator drags (followDockShares)
   buildMenus();
   addLayoutActions();
   setupAutosave();
@@ -139,12 +172,82 @@ void MainWindow::buildDocks() {
   sizeDocks();
 }
 
+namespace {
+
+// The width a dock takes of a window `w` px wide (View > Reset layout): the Path
+// group about a quarter, Results about a fifth, so a 1024 px window keeps room
+// for the plots and a 1600 px one gives the forms theirs. A dock is never
+// narrower than its form (DockScroll), whatever its share.
+int dockShare(int w, bool results) {
+  w = std::max(w, 800);
+  return results ? std::clamp(w * 22 / 100, 230, 400) : std::clamp(w * 26 / 100, 260, 430);
+}
+
+}  // namespace
+
 void MainWindow::sizeDocks() {
-  // Docks take a share of the window, so a 1024 px window keeps room for the
-  // plots and a 1600 px one gives the forms theirs.
-  const int w = std::max(width(), 800);
-  resizeDocks({docks_[0], docks_[3]}, {std::clamp(w * 26 / 100, 260, 430), std::clamp(w * 22 / 100, 230, 400)},
-              Qt::Horizontal);
+  const int left = std::max(dockShare(width(), false), groupMinimum(docks_[0]));
+  const int right = std::max(dockShare(width(), true), groupMinimum(docks_[3]));
+  resizeDocks({docks_[0], docks_[3]}, {left, right}, Qt::Horizontal);
+  laidOutWidth_[0] = left;
+  laidOutWidth_[1] = right;
+}
+
+QDockWidget* MainWindow::shownOfGroup(QDockWidget* d) const {
+  // Tabbed docks that are not on top sit off-screen (negative coordinates).
+  if (d->x() >= 0) return d;
+  for (QDockWidget* o : tabifiedDockWidgets(d))
+    if (o->x() >= 0 && o->isVisible()) return o;
+  return d;
+}
+
+int MainWindow::groupMinimum(QDockWidget* d) const {
+  int m = d->minimumSizeHint().width();
+  for (QDockWidget* o : tabifiedDockWidgets(d)) m = std::max(m, o->minimumSizeHint().width());
+  return m;
+}
+
+void MainWindow::followDockShares(int oldWidth) {
+  // A dock still at the width the layout gave it (its share of the old window,
+  // or its group's minimum) keeps its share of the new one: back at 1600 px
+  // after a detour to 1024 px the docks are not left narrow, and at 1024 px the
+  // plots get their room back. A dock the user sized differently (a separator
+  // dragged) keeps that size.
+  QList<QDockWidget*> docks;
+  QList<int> widths;
+  for (int k = 0; k < 2; ++k) {
+    QDockWidget* d = docks_[k == 0 ? 0 : 3];
+    if (d->isFloating() || d->isHidden()) continue;
+    QDockWidget* shown = shownOfGroup(d);
+    const int least = groupMinimum(shown);
+    const int was = std::max(dockShare(oldWidth, k == 1), least);
+    if (std::abs(std::max(laidOutWidth_[k], least) - was) > 8) continue;
+    const int now = std::max(dockShare(width(), k == 1), least);
+    docks << shown;
+    widths << now;
+    laidOutWidth_[k] = now;
+  }
+  if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
+}
+
+bool MainWindow::eventFilter(QObject* o, QEvent* e) {
+  // The end of a separator drag (QMainWindow handles those itself): the docks
+  // are where the user wants them.
+  if (o == this && e->type() == QEvent::MouseButtonRelease)
+    QTimer::singleShot(0, this, [this]() {
+      laidOutWidth_[0] = shownOfGroup(docks_[0])->width();
+      laidOutWidth_[1] = docks_[3]->width();
+    });
+  return QMainWindow::eventFilter(o, e);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  const int oldWidth = e->oldSize().width();
+  if (oldWidth <= 0 || oldWidth == width()) return;
+  // Sized before it is shown (start-up, --size): the docks take their share.
+  if (!isVisible()) sizeDocks();
+  else followDockShares(oldWidth);
 }
 
 void MainWindow::resetLayout() {
@@ -206,8 +309,7 @@ void MainWindow::onResult(const RunOutputPtr& out) {
   const double peak = out->result.metrics.contour.peak;
   status_->setFigures(QString("%1 samples · %2 ms · peak ε %3 µm")
                           .arg(out->result.metrics.samples)
-                          .arg(out->simulateMs, 0, 'f', 1)
-                          .arg(peak * 1000, 0, 'g', 4));
+                          .arg(formatReadout(out->simulateMs, 3), formatReadout(peak * 1000)));
   if (!out->warnings.empty())
     status_->showMessage(QString::fromStdString(out->warnings.front()) +
                          (out->warnings.size() > 1 ? QString(" (+%1 more)").arg(out->warnings.size() - 1) : QString()));

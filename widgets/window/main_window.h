@@ -106,6 +106,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  bool eventFilter(QObject* o, QEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -122,6 +124,9 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void addLayoutActions();
   void sizeDocks();
+  void followDockShares(int oldWidth);
+  QDockWidget* shownOfGroup(QDockWidget* d) const;
+  int groupMinimum(QDockWidget* d) const;
   void actOpen();
   void actSave();
   void actSaveAs();
@@ -152,7 +157,8 @@ class MainWindow : public QMainWindow {
   QTimer progressDelay_;
   QString lastExportDir_;
   Json namedPath_;            // the path the document was loaded with
-  QByteArray defaultLayout_;  // saveState() right after the docks were made
+  QByteArray defaultLayout_;
+  int laidOutWidth_[2] = {0, 0};  // Path group, Results: as the layout or the user last set them  // saveState() right after the docks were made
 };
 
 }  // namespace cl::gui
