@@ -8,6 +8,8 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 #include <QTableWidget>
 #include <QTest>
 
@@ -209,4 +211,51 @@ TEST(Fields, ReadoutFormatIsPlainDecimalsWithFourSignificantDigits) {
   EXPECT_EQ(formatReadout(12345.678), "12346");
   EXPECT_EQ(formatReadout(1.5), "1.500");
   QLocale::setDefault(before);
+}
+
+// Issue 17: the red mark on a bad field hid the spin box's arrows (a style sheet
+// border makes Qt draw the buttons by style sheet). Marked, the field's buttons
+// still show their arrows -- as many dark arrow pixels as before -- and the text
+// area is marked.
+TEST(Fields, TheErrorMarkKeepsTheSpinArrows) {
+  QWidget top;
+  auto* spin = new NumberSpin(&top);
+  spin->setRange(-100, 100);
+  spin->setValue(-5);
+  spin->resize(120, spin->sizeHint().height());
+  top.resize(140, 60);
+  top.show();
+  QTest::qWait(20);
+  QStyleOptionSpinBox opt;
+  opt.initFrom(spin);
+  opt.subControls = QStyle::SC_All;
+  opt.buttonSymbols = spin->buttonSymbols();
+  opt.stepEnabled = QAbstractSpinBox::StepUpEnabled | QAbstractSpinBox::StepDownEnabled;
+  // The buttons without the field's frame (which the mark turns red).
+  const QRect up =
+      spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxUp, spin).adjusted(3, 2, -3, -1);
+  const QRect down =
+      spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxDown, spin).adjusted(3, 1, -3, -2);
+  const QRect edit = spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxEditField, spin);
+  ASSERT_FALSE(up.isEmpty());
+  ASSERT_FALSE(down.isEmpty());
+  auto darkPixels = [](const QImage& img, const QRect& r) {
+    int n = 0;
+    for (int y = r.top(); y <= r.bottom(); ++y)
+      for (int x = r.left(); x <= r.right(); ++x) n += qGray(img.pixel(x, y)) < 110;
+    return n;
+  };
+  const QImage before = spin->grab().toImage();
+  setFieldError(spin, "-5 is out of range");
+  QTest::qWait(20);
+  EXPECT_TRUE(spin->styleSheet().isEmpty());
+  const QImage marked = spin->grab().toImage();
+  ASSERT_EQ(before.size(), marked.size());
+  EXPECT_GT(darkPixels(before, up), 2);
+  EXPECT_EQ(darkPixels(marked, up), darkPixels(before, up)) << "the up arrow changed";
+  EXPECT_EQ(darkPixels(marked, down), darkPixels(before, down)) << "the down arrow changed";
+  EXPECT_NE(before.copy(edit), marked.copy(edit)) << "the field is not marked";
+  setFieldError(spin, QString());
+  QTest::qWait(20);
+  EXPECT_EQ(spin->grab().toImage().copy(edit), before.copy(edit));
 }
