@@ -6,6 +6,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -107,12 +108,30 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   // A quantity wraps onto as many lines as a narrow dock needs, never "...".
   table_->setTextElideMode(Qt::ElideNone);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // The quantity takes what the numbers leave, never less than a readable
+  // column (fitColumns); the table scrolls sideways rather than squash it.
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
   for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setAlternatingRowColors(true);
   lay->addWidget(table_, 1);
+}
+
+void ResultsPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  fitColumns();
+}
+
+void ResultsPanel::fitColumns() {
+  // Wide enough for "Contour error peak [µm]" on two lines.
+  constexpr int kMinQuantity = 120;
+  int numbers = 0;
+  for (int c = 1; c < 4; ++c)
+    if (!table_->isColumnHidden(c)) numbers += table_->columnWidth(c);
+  const int room = table_->viewport()->width() - numbers;
+  table_->setColumnWidth(0, std::max(kMinQuantity, room));
+  table_->resizeRowsToContents();
 }
 
 void ResultsPanel::showHeader() {
@@ -173,6 +192,7 @@ void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
     ri->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     table_->setItem(r, 3, ri);
   }
+  fitColumns();
 }
 
 }  // namespace cl::gui

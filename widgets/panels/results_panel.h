@@ -40,8 +40,12 @@ class ResultsPanel : public QWidget {
   bool isStale() const { return !stale_.isEmpty(); }
   QTableWidget* table() const { return table_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void showHeader();
+  void fitColumns();
   QLabel* header_ = nullptr;
   QString title_, details_, stale_;
   QLabel* paperNote_ = nullptr;
