@@ -8,6 +8,8 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 #include <QTableWidget>
 #include <QTest>
 
@@ -186,4 +188,74 @@ TEST(Fields, HelpTextsShowNoRawMarkdown) {
     for (QWidget* x : w.pathPanel()->findChildren<QWidget*>())
       EXPECT_FALSE(x->toolTip().contains('`')) << type << ": " << x->toolTip().toStdString();
   }
+}
+
+// The readout format of the Results table, the status line and the plots'
+// readouts (util/number_format.h), against the values it is meant for.
+TEST(Fields, ReadoutFormatIsPlainDecimalsWithFourSignificantDigits) {
+  const struct {
+    double v;
+    const char* text;
+  } table[] = {
+      {14.1494, "14.15"},     {7.94, "7.940"},          {0.0639891, "0.06399"},   {6.25e-05, "0.00006250"},
+      {132650, "132650"},     {1015, "1015"},           {500, "500"},             {-3.14159, "-3.142"},
+      {9.99996, "10.00"},     {999.96, "1000"},         {0.5, "0.5000"},          {0, "0"},
+      {1.6434e-08, "1.643×10⁻⁸"}, {6.0206e-28, "6.021×10⁻²⁸"}, {9.99996e-7, "1.000×10⁻⁶"}, {2.5e9, "2.500×10⁹"},
+      {2.5e12, "2.500×10¹²"}, {NAN, "–"},
+  };
+  for (const auto& row : table) EXPECT_EQ(formatReadout(row.v), QString::fromUtf8(row.text)) << row.v;
+  EXPECT_EQ(formatReadout(3.8247, 3), "3.82");
+  // No group separator and a point, whatever the desktop's locale.
+  const QLocale before;
+  QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+  EXPECT_EQ(formatReadout(12345.678), "12346");
+  EXPECT_EQ(formatReadout(1.5), "1.500");
+  QLocale::setDefault(before);
+}
+
+// Issue 17: the red mark on a bad field hid the spin box's arrows (a style sheet
+// border makes Qt draw the buttons by style sheet). Marked, the field's buttons
+// still show their arrows -- as many dark arrow pixels as before -- and the text
+// area is marked.
+TEST(Fields, TheErrorMarkKeepsTheSpinArrows) {
+  QWidget top;
+  auto* spin = new NumberSpin(&top);
+  spin->setRange(-100, 100);
+  spin->setValue(-5);
+  spin->resize(120, spin->sizeHint().height());
+  top.resize(140, 60);
+  top.show();
+  QTest::qWait(20);
+  QStyleOptionSpinBox opt;
+  opt.initFrom(spin);
+  opt.subControls = QStyle::SC_All;
+  opt.buttonSymbols = spin->buttonSymbols();
+  opt.stepEnabled = QAbstractSpinBox::StepUpEnabled | QAbstractSpinBox::StepDownEnabled;
+  // The buttons without the field's frame (which the mark turns red).
+  const QRect up =
+      spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxUp, spin).adjusted(3, 2, -3, -1);
+  const QRect down =
+      spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxDown, spin).adjusted(3, 1, -3, -2);
+  const QRect edit = spin->style()->subControlRect(QStyle::CC_SpinBox, &opt, QStyle::SC_SpinBoxEditField, spin);
+  ASSERT_FALSE(up.isEmpty());
+  ASSERT_FALSE(down.isEmpty());
+  auto darkPixels = [](const QImage& img, const QRect& r) {
+    int n = 0;
+    for (int y = r.top(); y <= r.bottom(); ++y)
+      for (int x = r.left(); x <= r.right(); ++x) n += qGray(img.pixel(x, y)) < 110;
+    return n;
+  };
+  const QImage before = spin->grab().toImage();
+  setFieldError(spin, "-5 is out of range");
+  QTest::qWait(20);
+  EXPECT_TRUE(spin->styleSheet().isEmpty());
+  const QImage marked = spin->grab().toImage();
+  ASSERT_EQ(before.size(), marked.size());
+  EXPECT_GT(darkPixels(before, up), 2);
+  EXPECT_EQ(darkPixels(marked, up), darkPixels(before, up)) << "the up arrow changed";
+  EXPECT_EQ(darkPixels(marked, down), darkPixels(before, down)) << "the down arrow changed";
+  EXPECT_NE(before.copy(edit), marked.copy(edit)) << "the field is not marked";
+  setFieldError(spin, QString());
+  QTest::qWait(20);
+  EXPECT_EQ(spin->grab().toImage().copy(edit), before.copy(edit));
 }

@@ -6,11 +6,14 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "io/results_io.h"
+#include "panels/compact.h"
 #include "plots/palette.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -18,10 +21,9 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-QString num(double v) {
-  if (!std::isfinite(v)) return "–";
-  return QString::number(v, 'g', 5);
-}
+// Every number of the table in the window's one readout format (4 significant
+// digits, plain decimals; util/number_format.h).
+QString num(double v) { return formatReadout(v, 4); }
 
 bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -90,6 +92,7 @@ std::vector<MetricRow> metricRows(const RunOutput& out) {
 
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
+  compactMargins(lay);
   header_ = new QLabel("No result yet.", this);
   header_->setWordWrap(true);
   lay->addWidget(header_);
@@ -98,15 +101,37 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   paperNote_->setVisible(false);
   lay->addWidget(paperNote_);
   table_ = new QTableWidget(0, 4, this);
-  table_->setHorizontalHeaderLabels({"Quantity", "Ours", "Paper", "Ours/paper"});
+  table_->setHorizontalHeaderLabels({"Quantity", "Ours", "Paper", "Ratio"});
+  table_->horizontalHeaderItem(3)->setToolTip("Ours / paper");
   table_->setWordWrap(true);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // A quantity wraps onto as many lines as a narrow dock needs, never "...".
+  table_->setTextElideMode(Qt::ElideNone);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The quantity takes what the numbers leave, never less than a readable
+  // column (fitColumns); the table scrolls sideways rather than squash it.
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
   for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setAlternatingRowColors(true);
   lay->addWidget(table_, 1);
+}
+
+void ResultsPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  fitColumns();
+}
+
+void ResultsPanel::fitColumns() {
+  // Wide enough for "Contour error peak [µm]" on two lines.
+  constexpr int kMinQuantity = 120;
+  int numbers = 0;
+  for (int c = 1; c < 4; ++c)
+    if (!table_->isColumnHidden(c)) numbers += table_->columnWidth(c);
+  const int room = table_->viewport()->width() - numbers;
+  table_->setColumnWidth(0, std::max(kMinQuantity, room));
+  table_->resizeRowsToContents();
 }
 
 void ResultsPanel::showHeader() {
@@ -126,7 +151,9 @@ void ResultsPanel::setStale(const QString& why) {
 void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
   if (!out) return;
   title_ = title.isEmpty() ? qs(out->scenario.name) : title;
-  details_ = QString("%1 samples, simulated in %2 ms").arg(out->result.metrics.samples).arg(out->simulateMs, 0, 'f', 1);
+  details_ = QString("%1 samples, simulated in %2 ms")
+                 .arg(out->result.metrics.samples)
+                 .arg(formatReadout(out->simulateMs, 3));
   stale_.clear();
   showHeader();
   const Json& paper = out->scenario.paper;
@@ -156,7 +183,7 @@ void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
     if (hasPaper && paper["values"].contains(row.key) && paper["values"][row.key].is_number()) {
       const double p = paper["values"][row.key].get<double>();
       pv = num(p * row.scale);
-      ratio = p != 0 && std::isfinite(ov) ? QString::number(ov / p, 'f', 3) : QString("–");
+      ratio = p != 0 && std::isfinite(ov) ? formatReadout(ov / p, 3) : QString("–");
     }
     auto* pi = new QTableWidgetItem(pv);
     pi->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -165,6 +192,7 @@ void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
     ri->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     table_->setItem(r, 3, ri);
   }
+  fitColumns();
 }
 
 }  // namespace cl::gui
