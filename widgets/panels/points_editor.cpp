@@ -29,10 +29,14 @@ PointsEditor::PointsEditor(QWidget* parent) : QWidget(parent) {
   table_->setMaximumHeight(220);
   lay->addWidget(table_);
   auto* row = new QHBoxLayout;
-  add_ = new QPushButton("Add point", this);
+  // Short labels (the tooltips say more): the Path form must not widen when a path
+  // becomes a polyline, or the dock, and with it the XY view, would move while drawing.
+  add_ = new QPushButton("Add", this);
   add_->setToolTip("Adds a point after the selected one (or at the end), half-way to the next");
   del_ = new QPushButton("Delete", this);
   del_->setToolTip("Deletes the selected points");
+  // The style's 80 px floor for a text button would make the pair 166 px wide.
+  for (QPushButton* b : {add_, del_}) b->setMinimumWidth(b->fontMetrics().horizontalAdvance(b->text()) + 20);
   row->addWidget(add_);
   row->addWidget(del_);
   row->addStretch(1);
