@@ -32,8 +32,13 @@ if(CONTOURLAB_MPI)
 endif()
 install(TARGETS contourlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # ballbar.pdf: drawn by the QPainter-only report library (widgets/report) on an
-# offscreen QGuiApplication; without the GUI build the CLI writes ballbar.json only.
+# offscreen QGuiApplication, in a module the CLI loads only for that
+# (contourlab_ballbar_pdf, widgets/report/CMakeLists.txt): the CLI itself does not
+# link Qt. Without the GUI build the CLI writes ballbar.json only.
 if(CONTOURLAB_BUILD_GUI)
-  target_link_libraries(contourlab-cli PRIVATE contourlab_report)
-  target_compile_definitions(contourlab-cli PRIVATE CONTOURLAB_HAVE_REPORT=1)
+  target_include_directories(contourlab-cli PRIVATE ${PROJECT_SOURCE_DIR}/widgets)
+  target_link_libraries(contourlab-cli PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(contourlab-cli PRIVATE CONTOURLAB_HAVE_REPORT=1
+    CONTOURLAB_MODULE_RELDIR="../${CMAKE_INSTALL_LIBDIR}/contourlab")
+  add_dependencies(contourlab-cli contourlab_ballbar_pdf)
 endif()

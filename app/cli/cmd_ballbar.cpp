@@ -14,9 +14,9 @@
 #include "util/error.h"
 
 #ifdef CONTOURLAB_HAVE_REPORT
-#include <QGuiApplication>
+#include <dlfcn.h>
 
-#include "report/ballbar_page.h"
+#include "report/ballbar_pdf_plugin.h"
 #endif
 
 namespace cl::cli {
@@ -53,22 +53,27 @@ analysis::CircularTestResult ballbarOfCapture(std::shared_ptr<JsonDoc> doc) {
 }
 
 #ifdef CONTOURLAB_HAVE_REPORT
-// The one-page PDF, drawn with QPainter on an offscreen QGuiApplication (fonts need
-// one; no display is needed or used).
+// The one-page PDF, drawn by the module contourlab_ballbar_pdf.so (Qt, offscreen),
+// found beside this program (build tree) or in LIBDIR/contourlab (installed).
 void writePdf(const analysis::CircularTestResult& r, const std::string& title, const std::filesystem::path& file) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  // Qt's notes about the desktop session (XDG_RUNTIME_DIR and the like) mean nothing
-  // to a PDF; only real failures reach stderr.
-  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& msg) {
-    if (type == QtCriticalMsg || type == QtFatalMsg) std::cerr << "qt: " << msg.toStdString() << "\n";
-  });
-  static int argc = 1;
-  static char name[] = "contourlab-cli";
-  static char* argv[] = {name, nullptr};
-  if (!QGuiApplication::instance()) new QGuiApplication(argc, argv);  // lives until exit
-  QString err;
-  if (!report::writeBallbarPdf(r, QString::fromStdString(title), QString::fromStdString(file.string()), &err))
-    throw InputError({file.string(), 0, 0}, err.toStdString());
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exeDir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  std::string tried;
+  void* h = nullptr;
+  for (const fs::path& dir : {exeDir, exeDir / CONTOURLAB_MODULE_RELDIR}) {
+    const fs::path m = (dir / CONTOURLAB_BALLBAR_PDF_MODULE).lexically_normal();
+    if ((h = dlopen(m.c_str(), RTLD_NOW | RTLD_LOCAL))) break;
+    const char* why = dlerror();
+    tried += (tried.empty() ? " " : "; ") + m.string() + (why ? std::string(": ") + why : std::string());
+  }
+  if (!h) throw InputError({file.string(), 0, 0}, "cannot write ballbar.pdf: its module was not found (tried:" + tried + ")");
+  using Writer = int (*)(const analysis::CircularTestResult*, const char*, const char*, char*, std::size_t);
+  auto write = reinterpret_cast<Writer>(dlsym(h, CONTOURLAB_BALLBAR_PDF_SYMBOL));
+  if (!write) throw InputError({file.string(), 0, 0}, "cannot write ballbar.pdf: the module has no entry point");
+  char err[512] = {0};
+  if (!write(&r, title.c_str(), file.string().c_str(), err, sizeof err)) throw InputError({file.string(), 0, 0}, err);
+  // The module stays loaded: Qt's application object lives until exit.
 }
 #endif
 

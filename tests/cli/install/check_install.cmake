@@ -46,6 +46,15 @@ execute_process(COMMAND "${PREFIX}/bin/contourlab-cli" run
 if(NOT rc EQUAL 0 OR NOT EXISTS "${PREFIX}/run/metrics.json")
   message(FATAL_ERROR "installed contourlab-cli run failed (${rc}): ${err}")
 endif()
+# ballbar.pdf comes from a module the installed CLI finds in LIBDIR/contourlab.
+if(GUI)
+  execute_process(COMMAND "${PREFIX}/bin/contourlab-cli" ballbar
+                          "${PREFIX}/share/contourlab/scenarios/ballbar/combined.json" --out "${PREFIX}/bb" --quiet
+                  WORKING_DIRECTORY "${PREFIX}/cwd" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${PREFIX}/bb/ballbar.pdf")
+    message(FATAL_ERROR "installed contourlab-cli ballbar wrote no ballbar.pdf (${rc}): ${err}")
+  endif()
+endif()
 if(RUN_GUI)
   execute_process(COMMAND "${PREFIX}/bin/contourlab" --version WORKING_DIRECTORY "${PREFIX}/cwd"
                   OUTPUT_VARIABLE out RESULT_VARIABLE rc)
