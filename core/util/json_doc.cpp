@@ -412,15 +412,7 @@ std::string JsonNode::name() const {
   while (i < pointer_.size()) {
     std::size_t j = pointer_.find('/', i + 1);
     std::string tok = pointer_.substr(i + 1, j == std::string::npos ? std::string::npos : j - i - 1);
-    std::string key;
-    for (std::size_t k = 0; k < tok.size(); ++k) {
-      if (tok[k] == '~' && k + 1 < tok.size()) {
-        key += tok[k + 1] == '1' ? '/' : '~';
-        ++k;
-      } else {
-        key += tok[k];
-      }
-    }
+    const std::string key = unescapePointerToken(tok);
     if (cur && cur->is_array()) {
       out += "[" + key + "]";
       std::size_t idx = std::stoul(key);
