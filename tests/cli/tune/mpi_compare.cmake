@@ -8,6 +8,12 @@ execute_process(COMMAND "${CLI}" ${ARGS} --out "${OUT}/one" --quiet WORKING_DIRE
 if(NOT rc1 EQUAL 0)
   message(FATAL_ERROR "one process: exit ${rc1}\n${err1}")
 endif()
+# Under the asan stage the ranks unwind malloc stacks fully, so that the OpenMPI
+# start-up allocations (tests/sanitizers/lsan.supp) are recognised as MPI's even though
+# the components that made them are unloaded by then.
+if(DEFINED ENV{ASAN_OPTIONS})
+  set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:fast_unwind_on_malloc=0")
+endif()
 execute_process(COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${CLI}" ${ARGS} --out "${OUT}/two" --quiet
   WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
 if(NOT rc2 EQUAL 0)
