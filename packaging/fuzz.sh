@@ -8,13 +8,13 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ $# -lt 1 ] || ! [[ "$1" =~ ^[0-9]+$ ]] || [ "$1" -lt 1 ]; then
-  echo "usage: packaging/fuzz.sh SECONDS [gcode|scenario|dxf|csv|study ...]" >&2
+  echo "usage: packaging/fuzz.sh SECONDS [gcode|scenario|dxf|csv|study|capture ...]" >&2
   exit 2
 fi
 SECONDS_PER_TARGET="$1"
 shift
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(gcode scenario dxf csv study)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(gcode scenario dxf csv study capture)
 
 source "$ROOT/packaging/setup.sh"
 contourlab_install_fuzz_packages
@@ -33,7 +33,7 @@ cmake --build "$BUILD" -j "$(nproc 2>/dev/null || echo 2)" --target "${exe[@]}"
 
 dict_of() {
   case "$1" in
-    gcode) echo gcode.dict ;; dxf) echo dxf.dict ;; csv) echo csv.dict ;; *) echo json.dict ;;
+    gcode) echo gcode.dict ;; dxf) echo dxf.dict ;; csv) echo csv.dict ;; capture) echo capture.dict ;; *) echo json.dict ;;
   esac
 }
 

@@ -17,14 +17,16 @@ set(seeds_scenario ${src}/resources/scenarios/*.json ${src}/resources/scenarios/
 set(seeds_dxf ${src}/tests/data/dxf/*.dxf ${src}/resources/scenarios/*/*.dxf)
 set(seeds_csv ${src}/tests/data/csv/*.csv ${src}/resources/scenarios/*/*.csv)
 set(seeds_study ${src}/tests/cli/study/cases/*.study.json ${src}/resources/scenarios/*/*.study.json)
+set(seeds_capture ${src}/tests/fuzz/seeds/capture/* ${src}/tests/cli/capture/cases/*.csv ${src}/resources/captures/*.csv)
 
-set(CONTOURLAB_FUZZ_TARGETS gcode scenario dxf csv study)
+set(CONTOURLAB_FUZZ_TARGETS gcode scenario dxf csv study capture)
 # Only the areas a target reaches, so building one fuzzer does not build the whole core.
 set(libs_gcode cl_gcode)
 set(libs_dxf cl_gcode)
 set(libs_csv cl_gcode)
 set(libs_scenario cl_io)
 set(libs_study cl_study)
+set(libs_capture cl_capture)
 foreach(t IN LISTS CONTOURLAB_FUZZ_TARGETS)
   file(GLOB seed_files LIST_DIRECTORIES false CONFIGURE_DEPENDS ${seeds_${t}})
   if(t STREQUAL "scenario")
