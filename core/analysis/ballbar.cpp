@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -70,21 +69,28 @@ struct Gaps {
   }
 };
 
-// Gram entries as column dot products: for tall, thin X (some 10^5 rows, at most 17
-// columns) these stream each column pair once, where a matrix product spends more
-// time packing X than multiplying. rows[j] is the row range where column j can be
-// nonzero (the centre columns of a direction are zero outside its rows).
+// Gram entries, one row at a time: row a is column a (over the rows where it can be
+// nonzero) times the columns before it, one matrix-vector product that reads column
+// a once for all its pairs. For tall, thin X (some 10^5 rows, at most 17 columns)
+// this beats a matrix product, which spends more time packing X than multiplying.
+// rows[j] is the row range where column j can be nonzero (the centre columns of a
+// direction are zero outside its rows).
 struct RowRange {
   Eigen::Index lo = 0, hi = 0;
 };
 
 void gramRows(const Eigen::MatrixXd& X, const std::vector<RowRange>& rows, int from, int to, int K,
               Eigen::MatrixXd& G) {
-  for (int a = from; a < to; ++a)
-    for (int b = 0; b <= a && b < K; ++b) {
-      const Eigen::Index lo = std::max(rows[a].lo, rows[b].lo), hi = std::min(rows[a].hi, rows[b].hi);
-      G(a, b) = G(b, a) = hi > lo ? X.col(a).segment(lo, hi - lo).dot(X.col(b).segment(lo, hi - lo)) : 0.0;
+  for (int a = from; a < to; ++a) {
+    const int m = std::min(a + 1, K);
+    const Eigen::Index lo = rows[a].lo, hi = rows[a].hi;
+    if (hi <= lo) {
+      G.row(a).head(m).setZero();
+    } else {
+      G.row(a).head(m).noalias() = X.col(a).segment(lo, hi - lo).transpose() * X.block(lo, 0, hi - lo, m);
     }
+    for (int b = 0; b < m; ++b) G(b, a) = G(a, b);
+  }
 }
 
 // Least squares of y on the first K columns of X; Gff is the Gram matrix of the
@@ -120,19 +126,52 @@ class CyclicBins {
   // Least-squares amplitude for one period; returns the explained sum of squares.
   double fit(double L, double& alpha, double& beta) const {
     const double om = 2 * kPi / L;
-    const std::complex<double> step = std::polar(1.0, om * w_);
-    std::complex<double> z = std::polar(1.0, om * (lo_ + 0.5 * w_));
+    // Two interleaved rotations (even and odd bins, each stepping two bins), so the
+    // loop is not one chain of dependent products; written out as real arithmetic
+    // (std::complex's product checks for NaN on every step).
+    const double c2 = std::cos(2 * om * w_), s2 = std::sin(2 * om * w_);
+    double C0 = std::cos(om * (lo_ + 0.5 * w_)), S0 = std::sin(om * (lo_ + 0.5 * w_));
+    double C1 = std::cos(om * (lo_ + 1.5 * w_)), S1 = std::sin(om * (lo_ + 1.5 * w_));
     double ss = 0, sc = 0, cc = 0, zs = 0, zc = 0;
-    for (std::size_t b = 0; b < W_.size(); ++b) {
-      const double S = z.imag(), C = z.real();
-      ss += W_[b] * S * S;
-      sc += W_[b] * S * C;
-      cc += W_[b] * C * C;
-      zs += Z_[b] * S;
-      zc += Z_[b] * C;
-      z *= step;
-      if ((b & 255) == 255) z /= std::abs(z);
+    double ss1 = 0, sc1 = 0, cc1 = 0, zs1 = 0, zc1 = 0;
+    const std::size_t n = W_.size(), n2 = n & ~std::size_t{1};
+    for (std::size_t b = 0; b < n2; b += 2) {
+      ss += W_[b] * S0 * S0;
+      sc += W_[b] * S0 * C0;
+      cc += W_[b] * C0 * C0;
+      zs += Z_[b] * S0;
+      zc += Z_[b] * C0;
+      ss1 += W_[b + 1] * S1 * S1;
+      sc1 += W_[b + 1] * S1 * C1;
+      cc1 += W_[b + 1] * C1 * C1;
+      zs1 += Z_[b + 1] * S1;
+      zc1 += Z_[b + 1] * C1;
+      const double t0 = C0 * c2 - S0 * s2, t1 = C1 * c2 - S1 * s2;
+      S0 = S0 * c2 + C0 * s2;
+      S1 = S1 * c2 + C1 * s2;
+      C0 = t0;
+      C1 = t1;
+      if ((b & 254) == 254) {
+        // Keep them on the unit circle (rounding would drift over 2048 steps).
+        const double g0 = 1 / std::sqrt(C0 * C0 + S0 * S0), g1 = 1 / std::sqrt(C1 * C1 + S1 * S1);
+        C0 *= g0;
+        S0 *= g0;
+        C1 *= g1;
+        S1 *= g1;
+      }
     }
+    if (n2 < n) {
+      ss += W_[n2] * S0 * S0;
+      sc += W_[n2] * S0 * C0;
+      cc += W_[n2] * C0 * C0;
+      zs += Z_[n2] * S0;
+      zc += Z_[n2] * C0;
+    }
+    ss += ss1;
+    sc += sc1;
+    cc += cc1;
+    zs += zs1;
+    zc += zc1;
     const double det = ss * cc - sc * sc;
     if (!(det > 1e-300)) {
       alpha = beta = 0;
@@ -212,7 +251,12 @@ const Diagnosis* BallbarReport::find(const std::string& key) const {
 std::vector<const Diagnosis*> BallbarReport::ranked() const {
   std::vector<const Diagnosis*> out;
   for (const Diagnosis& d : diagnostics) out.push_back(&d);
-  std::stable_sort(out.begin(), out.end(), [](const Diagnosis* a, const Diagnosis* b) { return a->pvUm > b->pvUm; });
+  // By share, to a resolution of 1e-6 um: contributions below it are ties kept in
+  // the fixed order, so rounding noise (a "0" of 1e-12 against one of 1e-13) does not
+  // reorder the table.
+  auto level = [](const Diagnosis* d) { return std::round(d->pvUm * 1e6); };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const Diagnosis* a, const Diagnosis* b) { return level(a) > level(b); });
   return out;
 }
 
@@ -393,13 +437,33 @@ BallbarReport analyseBallbar(const Circle2& nominal, const std::vector<BallbarRu
   };
   // The cyclic columns of one axis at period L: w sin, w cos of 2 pi x / L.
   int K = nf + 2;
+  // Consecutive samples are close along the axis, so sin and cos of the phase are
+  // carried from one sample to the next by the rotation of the phase step (its sine
+  // and cosine from their Taylor series, exact to rounding below 0.1 rad); every 64th
+  // sample, and after a larger step, they are evaluated afresh, so the carried values
+  // stay within a few 1e-15 of sin and cos at a sixth of the cost.
   auto addCyclic = [&](bool first, double L) {
+    const double om = 2 * kPi / L;
+    double sn = 0, cs = 1, prev = 0;
     for (std::size_t k = 0; k < total; ++k) {
       const Sample& q = smp[k];
-      const double ph = 2 * kPi * (first ? q.x : q.y) / L;
+      const double ph = om * (first ? q.x : q.y);
+      const double d = ph - prev;
+      if ((k & 63) == 0 || !(std::fabs(d) < 0.1)) {
+        sn = std::sin(ph);
+        cs = std::cos(ph);
+      } else {
+        const double d2 = d * d;
+        const double sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42 * (1 - d2 / 72))));
+        const double cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56 * (1 - d2 / 90))));
+        const double s1 = sn * cd + cs * sd;
+        cs = cs * cd - sn * sd;
+        sn = s1;
+      }
+      prev = ph;
       const double w = first ? q.c : q.s;
-      X(static_cast<Eigen::Index>(k), K) = w * std::sin(ph);
-      X(static_cast<Eigen::Index>(k), K + 1) = w * std::cos(ph);
+      X(static_cast<Eigen::Index>(k), K) = w * sn;
+      X(static_cast<Eigen::Index>(k), K + 1) = w * cs;
     }
     K += 2;
   };

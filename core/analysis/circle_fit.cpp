@@ -19,14 +19,23 @@ std::optional<Circle2> fitCircle(const double* x, const double* y, std::size_t n
   }
   mx /= static_cast<double>(n);
   my /= static_cast<double>(n);
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  // The normal equations of the rows (u, v, 1) -> -(u^2 + v^2), accumulated as their
+  // nine distinct sums (a 3x3 outer product per sample would form 18).
+  double suu = 0, suv = 0, svv = 0, su = 0, sv = 0, bu = 0, bv = 0, b1 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double u = x[i] - mx, v = y[i] - my;
-    const Eigen::Vector3d row(u, v, 1.0);
-    A += row * row.transpose();
-    b -= row * (u * u + v * v);
+    const double u = x[i] - mx, v = y[i] - my, w = u * u + v * v;
+    suu += u * u;
+    suv += u * v;
+    svv += v * v;
+    su += u;
+    sv += v;
+    bu += u * w;
+    bv += v * w;
+    b1 += w;
   }
+  Eigen::Matrix3d A;
+  A << suu, suv, su, suv, svv, sv, su, sv, static_cast<double>(n);
+  const Eigen::Vector3d b(-bu, -bv, -b1);
   Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
   lu.setThreshold(1e-12);
   if (lu.rank() < 3) return std::nullopt;

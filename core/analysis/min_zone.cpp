@@ -134,7 +134,8 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
   }
   double rin = INFINITY, rout = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
-    const double ri = std::hypot(x[i] - cx, y[i] - cy);
+    const double dx = x[i] - cx, dy = y[i] - cy;
+    const double ri = std::sqrt(dx * dx + dy * dy);  // as r[] above (hypot is much slower)
     rin = std::min(rin, ri);
     rout = std::max(rout, ri);
   }
