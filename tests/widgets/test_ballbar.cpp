@@ -1,5 +1,6 @@
 // The polar plot: its ring divisions (the figures themselves are tested in
 // tests/core/analysis) and the view of a circular test.
+#include <QCoreApplication>
 #include <gtest/gtest.h>
 
 #include <QTableWidget>
@@ -131,4 +132,25 @@ TEST(Ballbar, OneDirectionCircleStaysAsBefore) {
   EXPECT_TRUE(polar.data().has_value());
   EXPECT_EQ(polar.directionCurves(), 1);
   EXPECT_TRUE(polar.diagnosisTable()->isHidden() || !polar.diagnosisTable()->isVisibleTo(&polar));
+}
+
+TEST(Ballbar, LabelsDoNotOverlapOrLeaveThePlot) {
+  // The ring scale, the angle labels and the figures must stay legible at the
+  // window's smallest useful size and at a large one, for a circular test and for a
+  // plain circle; the figures are beside the plot, not over it.
+  for (const char* file : {"resources/scenarios/ballbar/combined.json", "resources/scenarios/default.json"}) {
+    const auto ls = cl::io::readScenarioFile(test::sourceFile(file));
+    for (QSize size : {QSize(620, 620), QSize(1100, 800)}) {
+      cl::gui::PolarPlot polar;
+      polar.resize(size);
+      polar.show();
+      polar.setResult(runOf(ls.scenario));
+      QCoreApplication::processEvents();
+      polar.replotNow();
+      ASSERT_TRUE(polar.data().has_value()) << file;
+      EXPECT_FALSE(polar.labelsOverlap()) << file << " at " << size.width() << "x" << size.height();
+      EXPECT_FALSE(polar.labelsClipped()) << file << " at " << size.width() << "x" << size.height();
+      EXPECT_TRUE(polar.figuresInSidePanel()) << file;
+    }
+  }
 }

@@ -57,16 +57,25 @@ PolarPlot::PolarPlot(QWidget* parent) : PlotWidget("Polar (ballbar)", parent) {
   side_ = new QWidget(this);
   auto* sl = new QVBoxLayout(side_);
   sl->setContentsMargins(4, 4, 4, 4);
-  auto* head = new QLabel("Diagnosis (ranked by share of G(b))", side_);
-  QFont bold = head->font();
+  head_ = new QLabel("Diagnosis (ranked by share of G(b))", side_);
+  QFont bold = head_->font();
   bold.setBold(true);
-  head->setFont(bold);
-  sl->addWidget(head);
+  head_->setFont(bold);
   notice_ = new QLabel(side_);
   notice_->setWordWrap(true);
   notice_->setStyleSheet("color: #b00000; font-weight: bold;");
   notice_->hide();
   sl->addWidget(notice_);
+  // The figures beside the plot, where they do not cover the rings or the angle
+  // labels (a box on the plot did, at some sizes), above a test's diagnosis.
+  figuresLabel_ = new QLabel(side_);
+  figuresLabel_->setObjectName("polar-figures");
+  figuresLabel_->setWordWrap(true);
+  figuresLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  figuresLabel_->setFrameShape(QFrame::StyledPanel);
+  figuresLabel_->setContentsMargins(4, 2, 4, 2);
+  sl->insertWidget(0, figuresLabel_);
+  sl->addWidget(head_);
   table_ = new QTableWidget(0, 4, side_);
   table_->setHorizontalHeaderLabels({"diagnosis", "value", "unit", "share of G(b)"});
   table_->verticalHeader()->setVisible(false);
@@ -75,7 +84,7 @@ PolarPlot::PolarPlot(QWidget* parent) : PlotWidget("Polar (ballbar)", parent) {
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   sl->addWidget(table_, 1);
-  side_->setMinimumWidth(330);
+  sl->addStretch(0);
   side_->setMaximumWidth(420);
   side_->hide();
   // The plot and the table side by side in the base class's layout.
@@ -122,7 +131,7 @@ void PolarPlot::buildGrid() {
                QVector<double>{inner * std::sin(a), outer * std::sin(a)});
     spokes_.push_back(s);
     auto* t = new QCPItemText(plot_);
-    t->position->setCoords((outer + 0.45) * std::cos(a), (outer + 0.45) * std::sin(a));
+    t->position->setCoords((outer + 0.55) * std::cos(a), (outer + 0.55) * std::sin(a));
     t->setText(QString::number(deg) + "°");
     t->setFont(QFont(font().family(), 9));
     t->setColor(QColor(90, 90, 90));
@@ -218,7 +227,11 @@ void PolarPlot::setResult(const RunOutputPtr& out) {
 }
 
 void PolarPlot::fillDiagnosis() {
-  side_->setVisible(test_.has_value());
+  // A circle: its figures; a circular test: also its ranked diagnosis (wider).
+  side_->setVisible(data_.has_value());
+  side_->setMinimumWidth(test_ ? 300 : 200);
+  head_->setVisible(test_.has_value());
+  table_->setVisible(test_.has_value());
   table_->setRowCount(0);
   notice_->hide();
   if (!test_) return;
@@ -261,6 +274,7 @@ void PolarPlot::rebuild(bool fit) {
   // Without a circle there is nothing to draw on the rings: no empty ring scale,
   // the message says why.
   const bool on = data_.has_value();
+  figuresLabel_->setText(figures_);
   for (QCPCurve* c : rings_) c->setVisible(on);
   for (QCPCurve* c : spokes_) c->setVisible(on);
   for (QCPAbstractItem* t : angleLabels_) t->setVisible(on);
@@ -301,27 +315,21 @@ void PolarPlot::rebuild(bool fit) {
     thinXY(px_[i].data(), py_[i].data(), px_[i].size(), ppu, ppu, 0.5, tx, ty);
     trace_[i]->setData(tx, ty);
   }
+  // The ring labels on the 90 degree spoke, each hanging just inside its ring, so the
+  // outermost stays clear of the "90°" label above the outer ring (sitting on their
+  // rings, the outer ones ran into it).
   for (int i = -kDivisions; i <= kDivisions; ++i) {
     auto* t = new QCPItemText(plot_);
     t->setProperty("ringLabel", true);
     t->position->setCoords(0, kZeroRing + i);
-    t->setPositionAlignment(Qt::AlignHCenter | Qt::AlignBottom);
+    t->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+    t->setPadding(QMargins(1, 0, 1, 0));
+    t->setBrush(QColor(255, 255, 255, 200));
     t->setText((i > 0 ? "+" : "") + micro(i * division_));
     t->setFont(QFont(font().family(), 8));
     t->setColor(i == 0 ? QColor(60, 60, 60) : QColor(120, 120, 120));
     t->setSelectable(false);
   }
-  auto* box = new QCPItemText(plot_);
-  box->setProperty("ringLabel", true);
-  box->position->setType(QCPItemPosition::ptAxisRectRatio);
-  box->position->setCoords(0.99, 0.01);
-  box->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
-  box->setTextAlignment(Qt::AlignLeft);
-  box->setPadding(QMargins(6, 4, 6, 4));
-  box->setBrush(QColor(255, 255, 255, 230));
-  box->setPen(QPen(QColor(170, 170, 170)));
-  box->setFont(QFont(font().family(), 9));
-  box->setText(figures_);
 }
 
 QString PolarPlot::readout(double x, double y) const {
@@ -332,4 +340,40 @@ QString PolarPlot::readout(double x, double y) const {
   return QString("angle %1°\ndeviation %2").arg(a, 0, 'f', 1).arg(micro(dev));
 }
 
+bool PolarPlot::figuresInSidePanel() const {
+  return side_->isVisibleTo(this) && figuresLabel_->text() == figures_ && !figures_.isEmpty();
+}
+
+namespace {
+
+QRectF itemRect(const QCPAbstractItem* it) {
+  const auto* t = qobject_cast<const QCPItemText*>(it);
+  if (!t || !t->visible() || t->text().isEmpty()) return QRectF();
+  return QRectF(t->topLeft->pixelPosition(), t->bottomRight->pixelPosition()).normalized();
+}
+
+}  // namespace
+
+bool PolarPlot::labelsOverlap() const {
+  std::vector<QRectF> r;
+  for (int i = 0; i < plot_->itemCount(); ++i) {
+    const QRectF q = itemRect(plot_->item(i));
+    if (!q.isEmpty()) r.push_back(q);
+  }
+  for (std::size_t a = 0; a < r.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (r[a].intersects(r[b])) return true;
+  return false;
+}
+
+bool PolarPlot::labelsClipped() const {
+  const QRectF area(plot_->rect());
+  for (int i = 0; i < plot_->itemCount(); ++i) {
+    const QRectF q = itemRect(plot_->item(i));
+    if (!q.isEmpty() && !area.contains(q)) return true;
+  }
+  return false;
+}
+
 }  // namespace cl::gui
+

@@ -42,6 +42,12 @@ class PolarPlot : public PlotWidget {
   QString figuresText() const { return figures_; }
   const QTableWidget* diagnosisTable() const { return table_; }
   QString poorFitNotice() const;
+  // For tests: whether any two texts drawn on the plot (angle labels, ring labels,
+  // the figures box) overlap at the current size, and whether one leaves the plot.
+  bool labelsOverlap() const;
+  bool labelsClipped() const;
+  // Whether the figures are shown beside the plot.
+  bool figuresInSidePanel() const;
 
  protected:
   void rebuild(bool fit) override;
@@ -66,6 +72,8 @@ class PolarPlot : public PlotWidget {
   std::vector<QCPAbstractItem*> angleLabels_;
   QWidget* side_ = nullptr;
   QLabel* notice_ = nullptr;
+  QLabel* head_ = nullptr;
+  QLabel* figuresLabel_ = nullptr;  // the figures, above a test's diagnosis table
   QTableWidget* table_ = nullptr;
 };
 
