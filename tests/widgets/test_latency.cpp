@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QTest>
 
 #include <algorithm>
@@ -38,14 +40,25 @@ void measure(const char* label, const std::string& scenarioText, const QString& 
     const double kp = 4.0 + 0.1 * i;
     QElapsedTimer t;
     bool shown = false;
+    double ms = 0;
+    // Waits in an event loop, as the application does: QTest::qWaitFor sleeps 10 ms
+    // between its polls without handling events, which added up to 10 ms per hop
+    // (edit -> worker -> result -> replot timer) to what this measured.
+    QEventLoop loop;
     auto c = QObject::connect(plot, &PlotWidget::replotted, [&]() {
       const RunOutputPtr& out = w.runner()->latest();
-      if (out && out->scenario.axes[0].controller.values.get("kp") == kp) shown = true;
+      if (out && out->scenario.axes[0].controller.values.get("kp") == kp && !shown) {
+        shown = true;
+        ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
+        loop.quit();
+      }
     });
+    QTimer::singleShot(60000, &loop, &QEventLoop::quit);
     t.start();
     w.document()->setNumber(Target{Block::AxisController, 0}, "kp", kp);
-    ASSERT_TRUE(test::waitUntil([&] { return shown; }, 60000));
-    total.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    if (!shown) loop.exec();
+    ASSERT_TRUE(shown) << "the edit's result was not plotted within 60 s";
+    total.push_back(ms);
     sim.push_back(w.runner()->latest()->simulateMs);
     QObject::disconnect(c);
     // Edits a user makes by hand are apart; let the replot throttle settle.

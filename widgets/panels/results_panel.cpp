@@ -107,11 +107,15 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   table_->verticalHeader()->setVisible(false);
   // A quantity wraps onto as many lines as a narrow dock needs, never "...".
   table_->setTextElideMode(Qt::ElideNone);
-  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Row heights and the number columns' widths are fitted once per result and per
+  // resize (fitColumns), not by the headers' ResizeToContents modes: those measure
+  // every cell again after each of the 56 cell updates of a result (4.6 ms of the
+  // 20 ms from edit to plot, for a 20,000-sample run).
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   // The quantity takes what the numbers leave, never less than a readable
   // column (fitColumns); the table scrolls sideways rather than squash it.
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
-  for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Fixed);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setAlternatingRowColors(true);
@@ -123,15 +127,23 @@ void ResultsPanel::resizeEvent(QResizeEvent* e) {
   fitColumns();
 }
 
-void ResultsPanel::fitColumns() {
+void ResultsPanel::fitColumns(bool numbersChanged) {
   // Wide enough for "Contour error peak [µm]" on two lines.
   constexpr int kMinQuantity = 120;
   int numbers = 0;
   for (int c = 1; c < 4; ++c)
-    if (!table_->isColumnHidden(c)) numbers += table_->columnWidth(c);
+    if (!table_->isColumnHidden(c)) {
+      if (numbersChanged) table_->resizeColumnToContents(c);
+      numbers += table_->columnWidth(c);
+    }
   const int room = table_->viewport()->width() - numbers;
-  table_->setColumnWidth(0, std::max(kMinQuantity, room));
+  const int quantity = std::max(kMinQuantity, room);
+  // The rows wrap only in the quantity column: their heights change with its width
+  // or with its labels.
+  if (quantity == table_->columnWidth(0) && !labelsChanged_) return;
+  table_->setColumnWidth(0, quantity);
   table_->resizeRowsToContents();
+  labelsChanged_ = false;
 }
 
 void ResultsPanel::showHeader() {
@@ -166,33 +178,48 @@ void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
                         (paper.contains("note") ? "<br><i>" + qs(paper.value("note", std::string())).toHtmlEscaped() + "</i>"
                                                 : QString()));
   const std::vector<MetricRow> rows = metricRows(*out);
-  table_->setRowCount(static_cast<int>(rows.size()));
+  if (table_->rowCount() != static_cast<int>(rows.size())) {
+    table_->setRowCount(static_cast<int>(rows.size()));
+    labelsChanged_ = true;
+  }
+  // The cells of the previous result are kept and given new texts (a live edit
+  // changes the numbers, rarely the rows).
+  auto cell = [this](int r, int c) {
+    QTableWidgetItem* it = table_->item(r, c);
+    if (!it) {
+      it = new QTableWidgetItem;
+      if (c > 0) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      table_->setItem(r, c, it);
+    }
+    return it;
+  };
+  auto setText = [](QTableWidgetItem* it, const QString& t) {
+    if (it->text() != t) it->setText(t);
+  };
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const MetricRow& row = rows[static_cast<std::size_t>(r)];
     const Json* ours = io::metricAt(out->metrics, row.key);
     const double ov = ours && ours->is_number() ? ours->get<double>() : NAN;
     // The unit goes with the quantity, so the number columns stay narrow and the
     // quantity keeps its room in a narrow dock.
-    auto* label = new QTableWidgetItem(row.unit.isEmpty() ? row.label : row.label + " [" + row.unit + "]");
+    const QString labelText = row.unit.isEmpty() ? row.label : row.label + " [" + row.unit + "]";
+    QTableWidgetItem* label = cell(r, 0);
+    if (label->text() != labelText) {
+      label->setText(labelText);
+      labelsChanged_ = true;
+    }
     label->setToolTip(qs(row.key));
-    table_->setItem(r, 0, label);
-    auto* o = new QTableWidgetItem(num(ov * row.scale));
-    o->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    table_->setItem(r, 1, o);
+    setText(cell(r, 1), num(ov * row.scale));
     QString pv, ratio;
     if (hasPaper && paper["values"].contains(row.key) && paper["values"][row.key].is_number()) {
       const double p = paper["values"][row.key].get<double>();
       pv = num(p * row.scale);
       ratio = p != 0 && std::isfinite(ov) ? formatReadout(ov / p, 3) : QString("–");
     }
-    auto* pi = new QTableWidgetItem(pv);
-    pi->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    table_->setItem(r, 2, pi);
-    auto* ri = new QTableWidgetItem(ratio);
-    ri->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    table_->setItem(r, 3, ri);
+    setText(cell(r, 2), pv);
+    setText(cell(r, 3), ratio);
   }
-  fitColumns();
+  fitColumns(true);
 }
 
 }  // namespace cl::gui

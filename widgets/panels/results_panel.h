@@ -45,7 +45,10 @@ class ResultsPanel : public QWidget {
 
  private:
   void showHeader();
-  void fitColumns();
+  // Widths of the number columns (when they changed), then the quantity column and,
+  // if its width or its labels changed, the row heights.
+  void fitColumns(bool numbersChanged = false);
+  bool labelsChanged_ = true;
   QLabel* header_ = nullptr;
   QString title_, details_, stale_;
   QLabel* paperNote_ = nullptr;
