@@ -118,6 +118,7 @@ void printCommandTable(std::ostream& os) {
 int main(int argc, char** argv) {
   using namespace cl::cli;
   cl::util::keepFreedMemoryForReuse();  // study runs reuse the same buffers
+  cl::util::useHugePagesForHeap();
   startRanks(argc, argv);               // MPI ranks under mpirun (study, tune)
   if (argc < 2) {
     usage(std::cerr);

@@ -16,4 +16,8 @@ namespace cl::util {
 // libraries other than glibc.
 void keepFreedMemoryForReuse(long maxBlockBytes = 32L << 20);
 
+// Reserves `reserveBytes` of heap address space and asks the kernel to back it with
+// transparent huge pages (Linux, glibc; a no-op elsewhere and under ASan).
+void useHugePagesForHeap(long reserveBytes = 1L << 30);
+
 }  // namespace cl::util
