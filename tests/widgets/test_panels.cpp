@@ -2,7 +2,13 @@
 // the scenario with the new value.
 #include <gtest/gtest.h>
 
+#include <QAbstractButton>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QComboBox>
+#include <QGroupBox>
+#include <QLineEdit>
+#include <QScrollBar>
 #include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
@@ -15,6 +21,9 @@
 #include "document/scenario_document.h"
 #include "estimate/contour_estimator.h"
 #include "panels/control_panel.h"
+#include "panels/cutting_panel.h"
+#include "panels/machine_panel.h"
+#include "panels/path_panel.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
 #include "panels/slider_spin.h"
@@ -150,4 +159,50 @@ TEST(Panels, TrainRunsThePassesWithProgressAndAgainOnASecondPress) {
   cp->trainButton()->click();
   ASSERT_TRUE(test::waitUntil([&] { return !w.runner()->busy() && w.runner()->latest()->id > first; }));
   EXPECT_EQ(w.runner()->latest()->result.metrics.iterations.size(), 3u);
+}
+
+namespace {
+
+// The inputs of a panel that show no tooltip, by object name, class and nearby label.
+QStringList inputsWithoutTooltip(QWidget* panel) {
+  QStringList out;
+  for (QWidget* w : panel->findChildren<QWidget*>()) {
+    const bool input = qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w) ||
+                       qobject_cast<QLineEdit*>(w) || qobject_cast<QAbstractButton*>(w) ||
+                       qobject_cast<QAbstractSlider*>(w);
+    if (!input || !w->isVisibleTo(panel)) continue;
+    QWidget* p = w->parentWidget();
+    // The parts of a compound editor (a spin box's line edit, a combo's view).
+    if (qobject_cast<QAbstractSpinBox*>(p) || qobject_cast<QComboBox*>(p)) continue;
+    if (qobject_cast<QScrollBar*>(w)) continue;
+    if (!w->toolTip().isEmpty()) continue;
+    // A slider-and-spin pair or a small compound widget carries one tooltip for both.
+    if (p && p != panel && !qobject_cast<QGroupBox*>(p) && !p->toolTip().isEmpty()) continue;
+    QString what = QString(w->metaObject()->className()) + " '" + w->objectName() + "'";
+    if (auto* b = qobject_cast<QAbstractButton*>(w)) what += " \"" + b->text() + "\"";
+    out << what;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Panels, EveryInputOfTheDocksHasATooltip) {
+  // A first-time user hovers to learn what a field does (issue 16): every spin box,
+  // combo, text field, check box, slider and button of the docks says it.
+  for (const char* file : {"resources/scenarios/default.json", "resources/scenarios/ballbar/combined.json"}) {
+    MainWindow w(WindowOptions{false});
+    w.resize(1600, 1000);
+    w.show();
+    ASSERT_TRUE(w.openScenario(QString::fromStdString(test::sourceFile(file))));
+    ASSERT_TRUE(test::waitUntil([&] { return w.runner()->latest() && !w.runner()->busy(); }));
+    const std::pair<const char*, QWidget*> panels[] = {{"Path", w.pathPanel()},
+                                                       {"Machine", w.machinePanel()},
+                                                       {"Control", w.controlPanel()},
+                                                       {"Cutting", w.cuttingPanel()}};
+    for (const auto& [name, panel] : panels) {
+      const QStringList missing = inputsWithoutTooltip(panel);
+      EXPECT_TRUE(missing.isEmpty()) << file << ", " << name << " dock: " << missing.join("; ").toStdString();
+    }
+  }
 }

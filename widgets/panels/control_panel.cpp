@@ -44,6 +44,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     auto* pl = new QVBoxLayout(page);
     compactMargins(pl);
     auto* picker = new ModelPicker(axisControllerDescs(), QString(), page);
+    picker->setChoiceToolTip(QString("The position controller of the %1 axis").arg(names[a]));
     pl->addWidget(picker);
     pl->addStretch(1);
     tabs_->addTab(page, QString("%1 axis").arg(names[a]));
@@ -63,6 +64,8 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   auto* el = new QVBoxLayout(estBox);
   compactMargins(el);
   estimator_ = new ModelPicker(estimatorDescs(), "None", estBox);
+  estimator_->setChoiceToolTip("The contour-error model the contour controller uses in the loop (None: no contour "
+                               "control, or a controller that needs none)");
   el->addWidget(estimator_);
   lay->addWidget(estBox);
   bindPicker(estimator_, doc_, Target{Block::Estimator, 0});
@@ -71,6 +74,7 @@ ControlPanel::ControlPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
   auto* cl = new QVBoxLayout(ccBox);
   compactMargins(cl);
   contour_ = new ModelPicker(contourControllerDescs(), QString(), ccBox);
+  contour_->setChoiceToolTip("The contour controller that couples the axes (none: the axes run independently)");
   cl->addWidget(contour_);
   lay->addWidget(ccBox);
   bindPicker(contour_, doc_, Target{Block::ContourController, 0});

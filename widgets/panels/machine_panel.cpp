@@ -38,6 +38,8 @@ MachinePanel::MachinePanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     auto* bl = new QVBoxLayout(plantBox);
     compactMargins(bl);
     auto* picker = new ModelPicker(plantDescs(), QString(), plantBox);
+    picker->setChoiceToolTip(QString("The drive model of the %1 axis: from the controller output to the position")
+                                 .arg(names[a]));
     bl->addWidget(picker);
     pl->addWidget(plantBox);
     auto* impBox = new QGroupBox("Imperfections", page);

@@ -19,8 +19,11 @@ ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& non
   combo_ = new QComboBox(this);
   shrinkableCombo(combo_);
   if (hasNone_) combo_->addItem(noneLabel, QString("none"));
-  for (const ModelDesc* d : table_)
+  for (const ModelDesc* d : table_) {
     combo_->addItem(QString::fromStdString(d->label), QString::fromStdString(d->type));
+    // Hovering an entry of the open list says what that model is.
+    combo_->setItemData(combo_->count() - 1, helpPlain(QString::fromStdString(d->doc)), Qt::ToolTipRole);
+  }
   lay_->addWidget(combo_);
   doc_ = new QLabel(this);
   doc_->setWordWrap(true);
@@ -42,6 +45,10 @@ ModelPicker::ModelPicker(std::vector<const ModelDesc*> table, const QString& non
     if (t.toStdString() == type_) return;
     emit typeChosen(t);
   });
+}
+
+void ModelPicker::setChoiceToolTip(const QString& what) {
+  combo_->setToolTip(what + " (the text below describes the one chosen; hover an entry of the list for its own)");
 }
 
 const ModelDesc* ModelPicker::desc() const { return findModel(table_, type_); }

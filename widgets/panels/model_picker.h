@@ -32,6 +32,9 @@ class ModelPicker : public QWidget {
   std::string type() const { return type_; }
   ParamForm* form() const { return form_; }
   QComboBox* combo() const { return combo_; }
+  // The combo's tooltip: what is being chosen (each entry's own tooltip is its
+  // model's description).
+  void setChoiceToolTip(const QString& what);
   const ModelDesc* desc() const;
 
  signals:

@@ -45,6 +45,8 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
   auto* pl = new QVBoxLayout(pathBox);
   compactMargins(pl);
   picker_ = new ModelPicker(pathTypeDescs(), QString(), pathBox);
+  picker_->setChoiceToolTip("The kind of path the tool follows: a geometric curve, a circular (ballbar) test, "
+                            "or a path from a file");
   pl->addWidget(picker_);
   auto* load = new QPushButton("Load G-code / DXF / CSV…", pathBox);
   load->setToolTip("Use a path from a file: G-code (.ngc, .nc, .gcode), DXF drawing or CSV point list");
@@ -82,17 +84,21 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
   drawKind_->addItem("Polyline", "polyline");
   drawKind_->addItem("Bezier", "bezier");
   drawKind_->addItem("B-spline (cubic)", "bspline");
+  drawKind_->setToolTip("What the drawn control points make: straight segments through them, one Bezier "
+                        "curve with them as its control polygon, or a cubic B-spline");
   dl->addRow("Curve", drawKind_);
   auto* snapRow = new QWidget(drawBox);
   auto* sh = new QHBoxLayout(snapRow);
   sh->setContentsMargins(0, 0, 0, 0);
   snap_ = new QCheckBox("Snap to grid", snapRow);
   snap_->setChecked(true);
+  snap_->setToolTip("Place clicked and dragged points on the grid (spacing at the right)");
   grid_ = new QDoubleSpinBox(snapRow);
   grid_->setRange(0.001, 1000);
   grid_->setDecimals(3);
   grid_->setValue(1.0);
   grid_->setSuffix(" mm");
+  grid_->setToolTip("Grid spacing for snapping drawn points, mm");
   sh->addWidget(snap_);
   sh->addWidget(grid_, 1);
   dl->addRow(snapRow);
