@@ -10,6 +10,7 @@
 
 #include "io/scenario_io.h"
 #include "plots/polar_plot.h"
+#include "util/number_format.h"
 #include "sim/simulation.h"
 #include "widget_test_util.h"
 
@@ -95,7 +96,7 @@ TEST(Ballbar, PolarViewOfTheCombinedPresetShowsBothDirectionsAndTheDiagnosis) {
   const QString fig = polar.figuresText();
   EXPECT_TRUE(fig.contains("ccw: G ")) << fig.toStdString();
   EXPECT_TRUE(fig.contains("cw: G ")) << fig.toStdString();
-  EXPECT_TRUE(fig.contains("G(b) (both directions): " + QString::number(shown.report.Gb * 1000, 'g', 4) + " µm"))
+  EXPECT_TRUE(fig.contains("G(b) (both directions): " + cl::gui::formatReadout(shown.report.Gb * 1000) + " µm"))
       << fig.toStdString();
   EXPECT_TRUE(fig.contains("Scale: ")) << fig.toStdString();
   EXPECT_GT(polar.division(), 0);

@@ -15,6 +15,7 @@
 #include "widget_test_util.h"
 #include "window/main_window.h"
 #include "window/run_status.h"
+#include "util/number_format.h"
 
 using namespace cl;
 using namespace cl::gui;
@@ -38,7 +39,7 @@ TEST(CuttingPanel, ShowsTheModelForceAndAppliesTheCut) {
   cutting::CuttingConditions c;  // the form's defaults: D 16, 2 flutes, RD 2, AD 20, 600 rpm, down
   c.feedMmMin = w.document()->scenario().feed.get("rate_mm_s") * 60.0;
   const cutting::Forces avg = cutting::averageForces(c, {4047.0, 0.5076});
-  EXPECT_TRUE(p->summary()->text().contains(QString("F_x %1 N").arg(avg.fx, 0, 'f', 2))) << p->summary()->text().toStdString();
+  EXPECT_TRUE(p->summary()->text().contains(QString("F_x %1 N").arg(formatReadout(avg.fx)))) << p->summary()->text().toStdString();
   // The feed in the window's unit (issue 17.9), not the paper's mm/min.
   EXPECT_TRUE(p->summary()->text().contains("feed 1.417 mm/s (")) << p->summary()->text().toStdString();
   EXPECT_FALSE(p->summary()->text().contains("mm/min"));

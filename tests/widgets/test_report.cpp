@@ -2,6 +2,8 @@
 // scenario (title and table, then the plots), the scenario's name as its title.
 #include <gtest/gtest.h>
 
+#include <QTableWidget>
+
 #include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
@@ -14,6 +16,8 @@
 #include "runner/sim_runner.h"
 #include "widget_test_util.h"
 #include "window/main_window.h"
+#include "util/number_format.h"
+#include "panels/results_panel.h"
 
 using namespace cl;
 using namespace cl::gui;
@@ -101,13 +105,15 @@ TEST(Report, MetricsTableHasTheResultsDockRowsAndPaperColumns) {
   ASSERT_EQ(plain.header.size(), 2);
   EXPECT_EQ(plain.rows[0][0].toStdString(), "Contour error peak [µm]");
   const double peakUm = out.metrics["contour_error"]["peak_mm"].get<double>() * 1000;
-  EXPECT_EQ(plain.rows[0][1], QString::number(peakUm, 'g', 5));
+  // The number as the Results dock shows it (one readout format, issue 17).
+  EXPECT_EQ(plain.rows[0][1], formatReadout(peakUm));
+  EXPECT_EQ(plain.rows[0][1], w.resultsPanel()->table()->item(0, 1)->text());
 
   out.scenario.paper = Json{{"source", "test"}, {"values", {{"contour_error.peak_mm", peakUm / 2000}}}};
   const ReportTable paper = metricsTable(out);
   ASSERT_EQ(paper.header.size(), 4);
-  EXPECT_EQ(paper.rows[0][2], QString::number(peakUm / 2, 'g', 5));
-  EXPECT_EQ(paper.rows[0][3].toStdString(), "2.000");
+  EXPECT_EQ(paper.rows[0][2], formatReadout(peakUm / 2));
+  EXPECT_EQ(paper.rows[0][3].toStdString(), "2");  // formatReadout: a whole number in full
   EXPECT_EQ(paper.rows.size(), plain.rows.size());
 }
 

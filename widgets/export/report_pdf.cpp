@@ -18,6 +18,7 @@
 #include "plots/xy_plot.h"
 #include "plots/learning_plot.h"
 #include "report/ballbar_page.h"
+#include "util/number_format.h"
 
 namespace cl::gui {
 
@@ -226,7 +227,9 @@ ReportTable metricsTable(const RunOutput& out) {
   ReportTable t;
   t.caption = "Metrics of the run" + QString(hasPaper ? ", with the paper's numbers and the ratio ours / paper" : "") + ".";
   t.header = hasPaper ? QStringList{"Quantity", "Ours", "Paper", "Ours / paper"} : QStringList{"Quantity", "Ours"};
-  auto num = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 5) : QString("–"); };
+  // As the Results dock shows them (formatReadout: 4 significant digits, "–" when
+  // not finite), so the report and the window agree digit for digit.
+  auto num = [](double v) { return formatReadout(v, 4); };
   for (const MetricRow& row : metricRows(out)) {
     const Json* ours = io::metricAt(out.metrics, row.key);
     const double ov = ours && ours->is_number() ? ours->get<double>() : NAN;
@@ -236,7 +239,7 @@ ReportTable metricsTable(const RunOutput& out) {
       if (paper["values"].contains(row.key) && paper["values"][row.key].is_number()) {
         const double pn = paper["values"][row.key].get<double>();
         pv = num(pn * row.scale);
-        ratio = pn != 0 && std::isfinite(ov) ? QString::number(ov / pn, 'f', 3) : QString("–");
+        ratio = pn != 0 && std::isfinite(ov) ? formatReadout(ov / pn, 3) : QString("–");
       }
       cells << pv << ratio;
     }

@@ -154,8 +154,7 @@ void CuttingPanel::updateForces() {
                               "mean force F_x %5 N (along the feed), F_y %6 N (normal to it).")
                           .arg(formatNumber(feedMmS, 4), formatNumber(c.feedPerToothMm(), 3),
                                formatNumber(k.ktNmm2, 5), formatNumber(k.kr, 4))
-                          .arg(avg.fx, 0, 'f', 2)
-                          .arg(avg.fy, 0, 'f', 2));
+                          .arg(formatReadout(avg.fx), formatReadout(avg.fy)));
   } catch (const std::exception& e) {
     plot_->clear("no force: see the message above");
     summary_->setText(QString("<span style='color:#b00020'>%1</span>").arg(QString::fromUtf8(e.what()).toHtmlEscaped()));

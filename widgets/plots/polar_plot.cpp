@@ -13,6 +13,7 @@
 
 #include "plots/palette.h"
 #include "plots/thinning.h"
+#include "util/number_format.h"
 #include "report/ballbar_page.h"
 
 namespace cl::gui {
@@ -23,7 +24,9 @@ namespace {
 constexpr double kZeroRing = 4.0;
 constexpr int kDivisions = 3;
 
-QString micro(double mm) { return QString::number(mm * 1000.0, 'g', 4) + " µm"; }
+// As every readout of the window (formatReadout): 4 significant digits, trailing
+// zeros kept, no exponent in the usual range.
+QString micro(double mm) { return formatReadout(mm * 1000.0) + " µm"; }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 QString unitText(const std::string& u) { return q(u == "um" ? "µm" : u == "um/m" ? "µm/m" : u); }
 QString dirLabel(int d) { return d > 0 ? "ccw (counter-clockwise)" : "cw (clockwise)"; }
