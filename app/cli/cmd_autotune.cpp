@@ -45,6 +45,8 @@ int cmdAutotune(const Args& args) {
   if (!pa.has("--axis")) return fail("autotune: --axis A is required (x, y or z)");
   checkOutputFolder(pa.value("--out"));
   freq::RelaySettings set;
+  // Without --relay the amplitude is sized from the axis (RelaySettings::autoRelay).
+  set.autoRelay = !pa.has("--relay");
   set.relay = numberOpt(pa, "--relay", set.relay);
   if (!(set.relay > 0)) throw argError("--relay", "the relay amplitude must be > 0 (got " + pa.value("--relay") + ")");
   set.hysteresis = numberOpt(pa, "--hysteresis", set.hysteresis);
@@ -78,6 +80,7 @@ int cmdAutotune(const Args& args) {
                   "K_u %.6g\n",
                   r.axis.c_str(), r.relay, r.hysteresis, r.amplitude, r.fundamental, r.tu, r.ku);
     std::cout << b;
+    if (!r.relayNote.empty()) std::cout << r.relayNote << "\n";
     if (r.predictedKu > 0) {
       std::snprintf(b, sizeof b, "linear prediction (exact discrete loop): K_u %.6g, T_u %.6g s\n", r.predictedKu,
                     r.predictedTu);

@@ -149,8 +149,35 @@ RelayResult relayAutotune(const Scenario& s, const std::string& axis, const Rela
     names += (names.empty() ? "" : ", ") + n;
   }
   if (index < 0) throw InputError(where, "unknown axis '" + axis + "': the scenario has " + names);
-  if (!(set.relay > 0) || !std::isfinite(set.relay))
-    throw InputError(where, "relay amplitude must be > 0 (got " + fmtNum(set.relay) + ")");
+  RelaySettings use = set;
+  std::string relayNote;
+  if (set.autoRelay) {
+    // Friction adds a dead band the describing function does not know: measured on
+    // the default machine (Coulomb 0.2), K_u is 5x too high at d = 1, 5 % at d = 40
+    // and 2 % at d = 100. 500 x breakaway keeps the bias near 2 %.
+    use.relay = 1.0;
+    relayNote = "relay chosen automatically";
+    try {
+      const LoopModel m = loopModel(s, index);
+      if (m.breakaway > 0) {
+        use.relay = std::max(1.0, 500.0 * m.breakaway);
+        relayNote += ": 500 x the breakaway friction " + fmtNum(m.breakaway);
+      } else {
+        relayNote += ": 1 (no friction)";
+      }
+      if (std::isfinite(m.saturation) && use.relay > 0.8 * m.saturation) {
+        use.relay = 0.8 * m.saturation;
+        relayNote += ", limited to 80 % of the saturation " + fmtNum(m.saturation) +
+                     (m.breakaway > 0 ? " (friction is " + fmtNum(100.0 * m.breakaway / use.relay) +
+                                            " % of it: K_u reads high)"
+                                      : std::string());
+      }
+    } catch (const InputError&) {
+      relayNote += ": 1 (the axis has no linear model to size it by; give --relay)";
+    }
+  }
+  if (!(use.relay > 0) || !std::isfinite(use.relay))
+    throw InputError(where, "relay amplitude must be > 0 (got " + fmtNum(use.relay) + ")");
   if (!(set.hysteresis >= 0) || !std::isfinite(set.hysteresis))
     throw InputError(where, "hysteresis must be >= 0 mm (got " + fmtNum(set.hysteresis) + ")");
   if (!knownRule(set.rule)) throw InputError(where, "unknown rule '" + set.rule + "': expected zn, tl or no_overshoot");
@@ -160,11 +187,11 @@ RelayResult relayAutotune(const Scenario& s, const std::string& axis, const Rela
     const std::string budget = " within " + fmtNum(set.maxTime) + " s of axis time (the autotune's work budget)";
     if (c.switches < 3)
       throw InputError(where, "axis " + axis + " does not oscillate" + budget + " under a relay of " +
-                                  fmtNum(set.relay) + " with hysteresis " + fmtNum(h) +
+                                  fmtNum(use.relay) + " with hysteresis " + fmtNum(h) +
                                   " mm: is its friction above the relay, or the hysteresis wider than it moves?");
     throw InputError(where, "axis " + axis + " does not settle into a steady oscillation" + budget);
   };
-  const Cycle c1 = runRelay(s, index, set.relay, set.hysteresis, set.maxTime, M);
+  const Cycle c1 = runRelay(s, index, use.relay, set.hysteresis, set.maxTime, M);
   if (!c1.steady) failRun(c1, set.hysteresis);
   RelayResult r;
   r.axis = axis;
@@ -176,6 +203,8 @@ RelayResult relayAutotune(const Scenario& s, const std::string& axis, const Rela
   r.fundamental = c1.fundamental;
   r.relay = c1.relay;
   r.hysteresis = set.hysteresis;
+  r.relayAuto = set.autoRelay;
+  r.relayNote = relayNote;
   // The describing function (at_pid): K_u = 4 d / (pi a) with the peak amplitude.
   r.kuDescribing = 4.0 * c1.relay / (kPi * c1.amplitude);
   r.tuDescribing = c1.tu;
@@ -186,7 +215,7 @@ RelayResult relayAutotune(const Scenario& s, const std::string& axis, const Rela
   // (G = Y1 / U1 of the fundamentals); a second cycle with more hysteresis (which lags
   // and runs slower) gives a second point, and ln G, linear in ln w between the two,
   // gives the -180 degree crossing: T_u and K_u = 1 / |G| there.
-  const Cycle c2 = runRelay(s, index, set.relay, set.hysteresis + 0.15 * c1.fundamental, set.maxTime, M);
+  const Cycle c2 = runRelay(s, index, use.relay, set.hysteresis + 0.15 * c1.fundamental, set.maxTime, M);
   if (c2.steady && std::abs(c2.tu - c1.tu) > 1e-9 * c1.tu) {
     const double l1 = std::log(2 * kPi / c1.tu), l2 = std::log(2 * kPi / c2.tu);
     // Phases near -180 degrees, taken continuous through it.
@@ -245,6 +274,8 @@ Json autotuneJson(const RelayResult& r) {
   j["ki"] = r.ki;
   j["kd"] = r.kd;
   j["axis"] = r.axis;
+  j["relay_auto"] = r.relayAuto;
+  if (!r.relayNote.empty()) j["relay_note"] = r.relayNote;
   j["refined"] = r.refined;
   j["ku_describing_function"] = r.kuDescribing;
   j["tu_describing_function_s"] = r.tuDescribing;

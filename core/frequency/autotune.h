@@ -30,6 +30,10 @@ namespace cl::freq {
 
 struct RelaySettings {
   double relay = 1.0;       // d, the plant's input units
+  // Choose d from the axis instead (relay is then ignored): 500 times its breakaway
+  // friction, so that friction biases K_u by about 2 % or less, at least 1, and at
+  // most 80 % of its input saturation.
+  bool autoRelay = false;
   double hysteresis = 0.0;  // h, mm
   std::string rule = "zn";  // zn | tl | no_overshoot
   double maxTime = 120.0;   // s of axis time (the work budget)
@@ -53,6 +57,8 @@ struct RelayResult {
   double tunedPhaseMarginDeg = 0, tunedGainMarginDb = 0;
   bool tunedStable = false;
   double relay = 0, hysteresis = 0;  // the settings used (relay after saturation)
+  bool relayAuto = false;            // d was chosen by autoRelay
+  std::string relayNote;             // how, and what limits it
 };
 
 // Tuning rules (throws std::invalid_argument for an unknown rule name).

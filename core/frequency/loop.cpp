@@ -174,6 +174,8 @@ LoopModel loopModel(const Scenario& s, int index, const JsonNode* axes) {
     }
     if (p.coulomb > 0 || p.stat > 0) addNote(m.notes, "Coulomb/static friction ignored");
     if (std::isfinite(p.saturation)) addNote(m.notes, "saturation ignored");
+    m.breakaway = std::max(p.coulomb, p.stat);
+    m.saturation = p.saturation;
     m.plantVelocityGain = p.gain / (1.0 + p.gain * p.viscous);
     ffVelGain = (1.0 + p.gain * p.viscous) / p.gain;
     ffAccGain = p.tau / p.gain;
@@ -192,6 +194,8 @@ LoopModel loopModel(const Scenario& s, int index, const JsonNode* axes) {
     B(1, 0) = k;
     if (p.coulomb > 0 || p.stat > 0) addNote(m.notes, "friction linearised about its viscous part (Coulomb, static, Stribeck ignored)");
     if (std::isfinite(p.saturation)) addNote(m.notes, "saturation ignored");
+    m.breakaway = std::max(p.coulomb, p.stat);
+    m.saturation = p.saturation;
     m.plantVelocityGain = p.viscous > 0 ? 1.0 / p.viscous : kInf;
     ffVelGain = p.viscous;
     ffAccGain = p.mass / 1000.0;
@@ -205,6 +209,7 @@ LoopModel loopModel(const Scenario& s, int index, const JsonNode* axes) {
     A(1, 1) = -beta;
     B(1, 0) = gain;
     if (std::isfinite(p.saturation)) addNote(m.notes, "saturation ignored");
+    m.saturation = p.saturation;
     m.plantVelocityGain = beta > 0 ? gain / beta : kInf;
     ffVelGain = beta / gain;
     ffAccGain = 1.0 / gain;

@@ -49,6 +49,11 @@ struct LoopModel {
   // Plant velocity per unit input in steady state (mm/s per u); 0 if none.
   double plantVelocityGain = 0;
   std::string notes;  // what the linear model ignores
+  // What the linear model leaves out, in input units, for choosing a relay amplitude:
+  // the larger of Coulomb and static friction (0 if none), the input saturation
+  // (infinite if none).
+  double breakaway = 0;
+  double saturation = std::numeric_limits<double>::infinity();
   // G(z) = num(z) / den(z), coefficients from the highest power down (Faddeev-LeVerrier
   // on phi; filled by prepare(), which loopModel() calls; call it again after changing
   // phi, gamma or c). Empty: plant() solves (zI - phi) x = gamma instead.

@@ -94,3 +94,41 @@ TEST(RelayAutotune, BadInputAndTheWorkBudget) {
     EXPECT_NE(e.message().find("does not oscillate"), std::string::npos) << e.message();
   }
 }
+
+TEST(RelayAutotune, AutomaticRelayKeepsFrictionFromBiasingTheUltimateGain) {
+  // The default machine's x axis has Coulomb friction 0.2 (input units). A relay of
+  // 1 spends a fifth of itself on friction and reads K_u about five times too high;
+  // the automatic relay (500 x breakaway = 100) lands within the brief's 2 % (+ the
+  // half percent by which friction still lowers the cycle's amplitude).
+  const Scenario s = io::readScenarioFile(std::string(CONTOURLAB_SOURCE_DIR) + "/resources/scenarios/default.json").scenario;
+  freq::LoopModel m = freq::loopModel(s, 0);
+  EXPECT_DOUBLE_EQ(m.breakaway, 0.2);
+  m.kp = 1.0;
+  m.ki = m.kd = 0.0;
+  m.integral = false;
+  const freq::AxisAnalysis an = freq::analyseAxis(m, 0.0);
+  const double ku = std::pow(10.0, an.m.gain_margin_db / 20.0);
+  freq::RelaySettings fixed;  // relay 1
+  const freq::RelayResult small = freq::relayAutotune(s, "x", fixed);
+  EXPECT_GT(small.ku / ku, 2.0) << "friction no longer biases a small relay: is the plant still frictional?";
+  freq::RelaySettings a;
+  a.autoRelay = true;
+  const freq::RelayResult r = freq::relayAutotune(s, "x", a);
+  EXPECT_TRUE(r.relayAuto);
+  EXPECT_DOUBLE_EQ(r.relay, 100.0);
+  EXPECT_NEAR(r.ku / ku, 1.0, 0.025);
+  EXPECT_NEAR(r.tu * an.phase_crossover_hz, 1.0, 0.02);
+  EXPECT_NE(r.relayNote.find("500 x the breakaway friction 0.2"), std::string::npos) << r.relayNote;
+}
+
+TEST(RelayAutotune, AutomaticRelayStaysBelowTheSaturation) {
+  // 500 x (static 5.5 N) would be 2750 N; the mass-friction axis saturates at 100 N.
+  const Scenario s = axisScenario(1e-3, R"({"type": "mass_friction", "mass_kg": 0.65, "viscous": 0.05,
+      "coulomb_n": 4, "static_n": 5.5, "saturation": 100})");
+  freq::RelaySettings a;
+  a.autoRelay = true;
+  const freq::RelayResult r = freq::relayAutotune(s, "x", a);
+  EXPECT_DOUBLE_EQ(r.relay, 80.0);
+  EXPECT_NE(r.relayNote.find("limited to 80 % of the saturation 100"), std::string::npos) << r.relayNote;
+  EXPECT_NE(r.relayNote.find("K_u reads high"), std::string::npos) << r.relayNote;
+}
