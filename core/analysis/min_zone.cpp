@@ -134,8 +134,7 @@ MinZoneCircle minZoneCircle(const double* x, const double* y, std::size_t n, dou
   }
   double rin = INFINITY, rout = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - cx, dy = y[i] - cy;
-    const double ri = std::sqrt(dx * dx + dy * dy);  // as r[] above (hypot is much slower)
+    const double ri = std::hypot(x[i] - cx, y[i] - cy);
     rin = std::min(rin, ri);
     rout = std::max(rout, ri);
   }
