@@ -94,6 +94,8 @@ struct Residual {
   int delay = 0;
   mutable std::vector<double> xs, ring;
   mutable int evaluations = 0;
+  const IdentifyOptions* opt = nullptr;  // cancel flag and progress (null: none)
+  double progress0 = 0, progressSpan = 0;  // this fit's share of the whole identification
 
   int inputs() const { return static_cast<int>(scale.size()); }
   int values() const { return static_cast<int>(d->n); }
@@ -108,6 +110,12 @@ struct Residual {
 
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
     ++evaluations;
+    if (opt) {
+      if (opt->cancel && opt->cancel->load(std::memory_order_relaxed)) throw Cancelled();
+      if (opt->progress && evaluations % 8 == 0)
+        opt->progress(progress0 + progressSpan * std::min(1.0, static_cast<double>(evaluations) /
+                                                                   std::max(1, opt->maxEvaluations)));
+    }
     simulateAxis(*d, config(x), delay, xs, ring);
     for (std::size_t k = 0; k < d->n; ++k) {
       double r = xs[k] - d->pos[k];
@@ -283,6 +291,7 @@ AxisData axisData(const LoadedCapture& c, int a) {
 }
 
 AxisFit fitAxis(const LoadedCapture& c, int a, const IdentifyOptions& opt, const Family& fam) {
+  const double axisShare = 1.0 / std::max(1, c.data.naxes);
   AxisData d = axisData(c, a);
   if (!d.openLoop && c.axes.empty())
     throw InputError(SourceLoc{c.fileName, 0, 0},
@@ -301,6 +310,7 @@ AxisFit fitAxis(const LoadedCapture& c, int a, const IdentifyOptions& opt, const
   proto.d = &d;
   proto.fam = &fam;
   proto.base = base;
+  proto.opt = &opt;
   std::vector<std::vector<double>> starts = seeds(d, fam, base);
   for (auto& p0 : starts)
     for (std::size_t i = 0; i < p0.size(); ++i) p0[i] = std::max(p0[i], std::max(fam.floors[i], 1e-6));
@@ -311,9 +321,13 @@ AxisFit fitAxis(const LoadedCapture& c, int a, const IdentifyOptions& opt, const
   FitOut bestOut;
   std::vector<double> p0 = starts.front();
   int evaluations = 0;
+  const double fitShare = axisShare / (static_cast<double>(opt.maxDeadTimeSamples + 1) * starts.size());
+  int fitIndex = 0;
   for (int delay = 0; delay <= opt.maxDeadTimeSamples; ++delay) {
     proto.delay = delay;
     for (const auto& start : starts) {
+      proto.progress0 = a * axisShare + fitIndex++ * fitShare;
+      proto.progressSpan = fitShare;
       FitOut o = fitOnce(proto, start, opt.maxEvaluations);
       evaluations += o.evaluations;
       if (o.ssr < bestSsr || !std::isfinite(bestSsr)) {
@@ -382,6 +396,7 @@ Identification identify(const LoadedCapture& c, const IdentifyOptions& opt) {
   Family fam = family(opt.family);
   Identification id;
   for (int a = 0; a < c.data.naxes; ++a) id.axes.push_back(fitAxis(c, a, opt, fam));
+  if (opt.progress) opt.progress(1.0);
   return id;
 }
 

@@ -11,6 +11,8 @@
 // Optional dead time: whole samples of input delay, chosen by the best fit.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,12 @@ struct IdentifyOptions {
   std::string family = "type1";  // type1 | second_order | mass_friction
   int maxDeadTimeSamples = 0;    // 0 = no dead time; else try 0..this many samples
   int maxEvaluations = 4000;     // per axis and dead time
+  // Cooperative cancellation (the GUI's Cancel): checked at every residual
+  // evaluation (one simulation of the axis); identify() then throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Progress in [0, 1] over all axes, called from the fitting thread at most
+  // every few evaluations.
+  std::function<void(double)> progress;
 };
 
 struct AxisFit {
