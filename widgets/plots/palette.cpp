@@ -19,7 +19,7 @@ struct Named {
   std::string_view name;
   QRgb rgb;
 };
-constexpr std::array<Named, 17> kNamed = {{
+constexpr std::array<Named, 18> kNamed = {{
     {"reference", 0xff9a9a9a},
     {"actual", 0xffd62728},
     {"real", 0xff000000},
@@ -37,6 +37,7 @@ constexpr std::array<Named, 17> kNamed = {{
     {"vgccc", 0xff009e73},
     {"cec", 0xffd55e00},
     {"neuro", 0xffcc79a7},
+    {"residual", 0xff7b3294},  // measured - simulated (a capture with its simulation)
 }};
 
 // FNV-1a: stable across runs and platforms (std::hash is not).

@@ -113,13 +113,26 @@ const char* kAxisNames[3] = {"x", "y", "z"};
 
 }  // namespace
 
-void ContourErrorPlot::setResult(const RunOutputPtr& out) {
+void ContourErrorPlot::setResult(const RunOutputPtr& out, const OverlayPtr& overlay) {
   if (!out) return clear("no result yet");
   const Trace& tr = out->result.trace;
   const double k = kMicronsPerMm;
   std::vector<Series> s;
-  s.push_back({"real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine, 1.8,
-               true});
+  if (overlay) {
+    s.push_back({"measured: real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine,
+                 1.8, true});
+    s.push_back({"simulated: real (exact, signed)", modelColor("real"), scaled(overlay->epsSigned, k),
+                 Qt::DashLine, 1.6, true});
+    s.push_back({"residual (measured - simulated)", modelColor("residual"), scaled(overlay->residual, k),
+                 Qt::SolidLine, 1.3});
+    // Measured against simulated only: the estimators show again with the
+    // overlay hidden (View > Simulated overlay).
+    setSeries(tr.t, std::move(s), QString("contour error ε [%1]").arg(kErrorUnit), kErrorUnit);
+    return;
+  } else {
+    s.push_back({"real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine, 1.8,
+                 true});
+  }
   const std::string& inLoop = out->scenario.estimator;
   if (inLoop != "none" && out->scenario.contourController.type != "none")
     s.push_back({modelLabel(inLoop) + " (in the loop)", modelColor("control"), scaled(tr.epsControl, k),
@@ -129,13 +142,17 @@ void ContourErrorPlot::setResult(const RunOutputPtr& out) {
   setSeries(tr.t, std::move(s), QString("contour error ε [%1]").arg(kErrorUnit), kErrorUnit);
 }
 
-void TrackingPlot::setResult(const RunOutputPtr& out) {
+void TrackingPlot::setResult(const RunOutputPtr& out, const OverlayPtr& overlay) {
   if (!out) return clear("no result yet");
   const Trace& tr = out->result.trace;
   std::vector<Series> s;
-  for (int a = 0; a < tr.naxes; ++a)
-    s.push_back({QString("e_%1 = %1_ref - %1").arg(kAxisNames[a]), modelColor(kAxisNames[a]),
-                 scaled(tr.err[a], kMicronsPerMm)});
+  for (int a = 0; a < tr.naxes; ++a) {
+    s.push_back({QString("%2e_%1 = %1_ref - %1").arg(kAxisNames[a], overlay ? "measured: " : ""),
+                 modelColor(kAxisNames[a]), scaled(tr.err[a], kMicronsPerMm)});
+    if (overlay && !overlay->err[a].empty())
+      s.push_back({QString("simulated: e_%1").arg(kAxisNames[a]), modelColor(kAxisNames[a]),
+                   scaled(overlay->err[a], kMicronsPerMm), Qt::DashLine});
+  }
   setSeries(tr.t, std::move(s), QString("tracking error [%1]").arg(kErrorUnit), kErrorUnit);
 }
 

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "capture/overlay.h"
 #include "plots/plot_widget.h"
 #include "runner/run_types.h"
 
@@ -55,14 +56,18 @@ class ContourErrorPlot : public SeriesPlot {
   Q_OBJECT
  public:
   explicit ContourErrorPlot(QWidget* parent = nullptr) : SeriesPlot("Contour error", parent) {}
-  void setResult(const RunOutputPtr& out);
+  // With an overlay (a capture shown with a scenario loaded): the measured real
+  // error solid, the simulated one dashed in the same colour, and the residual
+  // (the estimators' series only without it).
+  void setResult(const RunOutputPtr& out, const OverlayPtr& overlay = nullptr);
 };
 
 class TrackingPlot : public SeriesPlot {
   Q_OBJECT
  public:
   explicit TrackingPlot(QWidget* parent = nullptr) : SeriesPlot("Tracking error", parent) {}
-  void setResult(const RunOutputPtr& out);
+  // With an overlay: each axis measured solid, simulated dashed, same colour.
+  void setResult(const RunOutputPtr& out, const OverlayPtr& overlay = nullptr);
 };
 
 class EffortPlot : public SeriesPlot {

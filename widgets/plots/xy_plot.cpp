@@ -45,6 +45,11 @@ XyPlot::XyPlot(QWidget* parent) : PlotWidget("XY path", parent) {
   styleAxes("x [mm]", "y [mm]");
   ref_ = makeCurve(plot_, modelColor("reference"), 2.0, "reference");
   act_ = makeCurve(plot_, modelColor("actual"), 1.4, "actual");
+  // Same colour per quantity: measured solid, simulated dashed.
+  simAct_ = makeCurve(plot_, modelColor("actual"), 1.4, "simulated");
+  simAct_->setPen(QPen(modelColor("actual"), 1.4, Qt::DashLine));
+  simAct_->setVisible(false);
+  simAct_->removeFromLegend();
   knotCurve_ = makeCurve(plot_, modelColor("reference"), 0, "knot points");
   knotCurve_->setLineStyle(QCPCurve::lsNone);
   knotCurve_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(60, 60, 60), 3.5));
@@ -100,7 +105,25 @@ void XyPlot::setResult(const RunOutputPtr& out) {
     }
   }
   updateMagnified();
+  updateNames();
   requestReplot();
+}
+
+void XyPlot::setSimulatedOverlay(const RunOutputPtr& simulated) {
+  if (simulated == sim_) return;
+  sim_ = simulated;
+  updateMagnified();
+  updateNames();
+  requestReplot();
+}
+
+void XyPlot::updateNames() {
+  const QString mag = m_ == 1.0 ? QString() : QString(" (error x%1)").arg(m_, 0, 'g', 4);
+  act_->setName((sim_ ? QString("measured") : QString("actual")) + mag);
+  simAct_->setName("simulated" + mag);
+  simAct_->setVisible(sim_ != nullptr);
+  if (sim_) simAct_->addToLegend();
+  else simAct_->removeFromLegend();
 }
 
 void XyPlot::setMagnification(double m) {
@@ -108,7 +131,7 @@ void XyPlot::setMagnification(double m) {
   if (m == m_) return;
   m_ = m;
   updateMagnified();
-  act_->setName(m_ == 1.0 ? QString("actual") : QString("actual (error x%1)").arg(m_, 0, 'g', 4));
+  updateNames();
   requestReplot();
 }
 
@@ -136,6 +159,13 @@ void XyPlot::setDrawMode(bool on) {
 
 void XyPlot::updateMagnified() {
   dataChanged_ = true;
+  simMagX_.clear();
+  simMagY_.clear();
+  if (sim_) {
+    const Trace& st = sim_->result.trace;
+    magnify(st.pos[0].data(), sim_->nearest[0].data(), st.size(), m_, simMagX_);
+    magnify(st.pos[1].data(), sim_->nearest[1].data(), st.size(), m_, simMagY_);
+  }
   if (!out_) {
     magX_.clear();
     magY_.clear();
@@ -153,6 +183,7 @@ void XyPlot::rebuild(bool fit) {
   if (out_) {
     for (const geo::Vec3& p : out_->referencePolyline) box.add(p.x(), p.y());
     for (std::size_t k = 0; k < magX_.size(); ++k) box.add(magX_[k], magY_[k]);
+    for (std::size_t k = 0; k < simMagX_.size(); ++k) box.add(simMagX_[k], simMagY_[k]);
   }
   // Control points are a screen helper of the drawing mode: shown (and fitted)
   // only while drawing, never in an export.
@@ -168,6 +199,7 @@ void XyPlot::rebuild(bool fit) {
   if (!out_) {
     ref_->data()->clear();
     act_->data()->clear();
+    simAct_->data()->clear();
     knotCurve_->data()->clear();
   } else if (const QCPRange xr = plot_->xAxis->range(), yr = plot_->yAxis->range();
              dataChanged_ || ppu != thinnedPpu_ || knots_ != thinnedKnots_ || xr.lower != thinnedRange_[0] ||
@@ -179,6 +211,9 @@ void XyPlot::rebuild(bool fit) {
     thinXYOverdraw(magX_.data(), magY_.data(), magX_.size(), ppu, 0.5, xr.lower, xr.upper, yr.lower, yr.upper, cells_,
                    tx, ty);
     act_->setData(tx, ty);
+    thinXYOverdraw(simMagX_.data(), simMagY_.data(), simMagX_.size(), ppu, 0.5, xr.lower, xr.upper, yr.lower,
+                   yr.upper, cells_, tx, ty);
+    simAct_->setData(tx, ty);
     thinnedRange_[0] = xr.lower;
     thinnedRange_[1] = xr.upper;
     thinnedRange_[2] = yr.lower;

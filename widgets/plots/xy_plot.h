@@ -25,6 +25,11 @@ class XyPlot : public PlotWidget {
   explicit XyPlot(QWidget* parent = nullptr);
 
   void setResult(const RunOutputPtr& out);
+  // A simulated run drawn dashed over a measured result (a capture, widgets/
+  // capture/overlay.h), magnified the same way about its own nearest points;
+  // null removes it.
+  void setSimulatedOverlay(const RunOutputPtr& simulated);
+  bool hasSimulatedOverlay() const { return sim_ != nullptr; }
   void setMagnification(double m);
   double magnification() const { return m_; }
   void setShowKnots(bool on);
@@ -50,8 +55,12 @@ class XyPlot : public PlotWidget {
 
  private:
   void updateMagnified();
+  void updateNames();
 
   RunOutputPtr out_;
+  RunOutputPtr sim_;                       // the simulated overlay (null: none)
+  std::vector<double> simMagX_, simMagY_;  // its samples, magnified
+  QCPCurve* simAct_ = nullptr;
   double m_ = 1.0;
   bool knots_ = false;
   bool drawMode_ = false;

@@ -244,14 +244,25 @@ void CentralViews::setResult(const RunOutputPtr& out) {
 #endif
 }
 
+void CentralViews::setOverlay(const OverlayPtr& overlay) {
+  if (overlay == overlay_) return;
+  overlay_ = overlay;
+  // The views that draw it take it now (the one on screen) or when shown.
+  for (int i : {0, 2, 3}) pending_[i] = true;
+  deliver(tabs_->currentIndex());
+}
+
 void CentralViews::deliver(int i) const {
   if (i < 0 || i >= 6 || !pending_[i]) return;
   pending_[i] = false;
   switch (i) {
-    case 0: xy_->setResult(latest_); break;
+    case 0:
+      xy_->setSimulatedOverlay(overlay_ ? overlay_->simulated : nullptr);
+      xy_->setResult(latest_);
+      break;
     case 1: polar_->setResult(latest_); break;
-    case 2: contour_->setResult(latest_); break;
-    case 3: tracking_->setResult(latest_); break;
+    case 2: contour_->setResult(latest_, overlay_); break;
+    case 3: tracking_->setResult(latest_, overlay_); break;
     case 4: effort_->setResult(latest_); break;
     case 5: learning_->setResult(latest_); break;
     default: break;

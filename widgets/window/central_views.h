@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "capture/overlay.h"
 #include "export/report_pdf.h"
 #include "runner/run_types.h"
 
@@ -34,6 +35,10 @@ class CentralViews : public QWidget {
   ~CentralViews() override;
 
   void setResult(const RunOutputPtr& out);
+  // The simulated run laid over a shown capture (null: none), in the XY,
+  // contour-error and tracking views (widgets/capture/overlay.h).
+  void setOverlay(const OverlayPtr& overlay);
+  OverlayPtr overlay() const { return overlay_; }
   // Marks every view as showing an older result than the document's (empty: not
   // stale); a new result clears it.
   void setStale(const QString& why);
@@ -96,6 +101,7 @@ class CentralViews : public QWidget {
   RunOutputPtr shown3d_;       // the result it shows (or will, once made)
   bool pending3d_ = false;     // shown3d_ not yet handed to the made 3-D view
   RunOutputPtr latest_;        // the result every plot shows, or will when shown
+  OverlayPtr overlay_;         // laid over latest_ (a capture's simulation), or null
   mutable bool pending_[6] = {false, false, false, false, false, false};
   QSlider* magSlider_ = nullptr;
   QDoubleSpinBox* magSpin_ = nullptr;
