@@ -46,7 +46,7 @@ add_library(contourlab_widgets STATIC
   window/app_setup.h window/app_setup.cpp
   capture/overlay.h capture/overlay.cpp capture/capture_load.h capture/capture_load.cpp
   capture/capture_session.h capture/capture_session.cpp
-  capture/identify_dialog.h capture/identify_dialog.cpp
+  capture/identify_dialog.h capture/identify_dialog.cpp capture/main_window_capture.cpp
   ${PROJECT_SOURCE_DIR}/resources/contourlab.qrc)
 set_target_properties(contourlab_widgets PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(contourlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

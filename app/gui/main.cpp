@@ -1,6 +1,7 @@
 // contourlab: the desktop application (SPEC section 9).
 //   contourlab [SCENARIO.json or PATH FILE] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
 //              [--dock path|machine|control|results|cutting] [--size WxH] [--magnify M]
+//              [--capture CAPTURE.json|trace.csv|...]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -9,6 +10,7 @@
 
 #include <cstdio>
 
+#include "capture/capture_session.h"
 #include "contourlab_version.h"
 #include "util/memory.h"
 #include "window/app_setup.h"
@@ -46,7 +48,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results or cutting.", "name");
   const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
   const QCommandLineOption magnify("magnify", "Contour-error magnification of the XY view, 1 ... 10000.", "M");
-  cli.addOptions({shot, view, dock, size, magnify});
+  const QCommandLineOption captureOpt(
+      "capture", "Show a machine recording (capture JSON or a raw recording) like a run, over FILE's simulation.",
+      "file");
+  cli.addOptions({shot, view, dock, size, magnify, captureOpt});
   cli.process(app);
 
   const QStringList args = cli.positionalArguments();
@@ -85,7 +90,24 @@ int main(int argc, char** argv) {
   if (cli.isSet(magnify)) w.views()->setMagnification(magnification);
 
   cl::gui::ScreenshotTaker* taker = nullptr;
-  if (screenshot) taker = new cl::gui::ScreenshotTaker(&w, cli.value(shot), &w);
+  const bool withCapture = cli.isSet(captureOpt);
+  if (screenshot && !withCapture) taker = new cl::gui::ScreenshotTaker(&w, cli.value(shot), &w);
+  if (screenshot && withCapture) {
+    // The picture waits for the capture and, with a scenario, its overlay.
+    const bool scenarioGiven = !args.isEmpty();
+    auto shoot = [&w, &taker, scenarioGiven, file = cli.value(shot)]() {
+      if (taker || !w.captureSession()->shown()) return;
+      if (scenarioGiven && w.captureSession()->overlayVisible() && !w.captureSession()->overlay()) return;
+      taker = new cl::gui::ScreenshotTaker(&w, file, &w);
+      taker->arm();
+    };
+    QObject::connect(&w, &cl::gui::MainWindow::captureShown, &w, shoot);
+    QObject::connect(w.captureSession(), &cl::gui::CaptureSession::overlayChanged, &w, shoot);
+    QObject::connect(&w, &cl::gui::MainWindow::captureFailed, &w, [](const QString& msg) {
+      std::fprintf(stderr, "%s\n", msg.toLocal8Bit().constData());
+      QCoreApplication::exit(2);
+    });
+  }
 
   if (!args.isEmpty() && !args.first().endsWith(".json", Qt::CaseInsensitive)) {
     // A path file (a double-clicked .ngc): the last session's scenario with that path.
@@ -105,6 +127,8 @@ int main(int argc, char** argv) {
   } else {
     w.restoreLastSession();
   }
+  // A file that cannot be a capture by itself fails at once (the message is printed).
+  if (withCapture && !w.openCapture(cli.value(captureOpt)) && screenshot) return 2;
   (void)taker;
   w.show();
   return app.exec();

@@ -151,7 +151,9 @@ void ResultsPanel::setStale(const QString& why) {
 void ResultsPanel::setResult(const RunOutputPtr& out, const QString& title) {
   if (!out) return;
   title_ = title.isEmpty() ? qs(out->scenario.name) : title;
-  details_ = QString("%1 samples, simulated in %2 ms")
+  // A capture (widgets/capture) was measured, not simulated: simulateMs is its analysis.
+  const bool measured = out->metrics.is_object() && out->metrics.value("source", std::string()) == "capture";
+  details_ = QString(measured ? "%1 samples, measured (analysed in %2 ms)" : "%1 samples, simulated in %2 ms")
                  .arg(out->result.metrics.samples)
                  .arg(formatReadout(out->simulateMs, 3));
   stale_.clear();

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "capture/capture_load.h"
+#include "capture/capture_session.h"
 #include "document/scenario_document.h"
 #include "help/dock_help.h"
 #include "help/help_browser.h"
@@ -312,6 +314,13 @@ void MainWindow::onDocumentChanged() {
 }
 
 void MainWindow::onResult(const RunOutputPtr& out) {
+  capture_->setSimulated(out);
+  if (capture_->shown()) {
+    // The capture stays on the plots; the run is its overlay (main_window_capture.cpp).
+    emit resultShown(out->id);
+    if (out->id == runner_->lastSubmitted()) emit runEnded(out->id, true);
+    return;
+  }
   views_->setResult(out);
   resultsPanel_->setResult(out, titleOf(out->scenario));
   const double peak = out->result.metrics.contour.peak;
@@ -334,7 +343,7 @@ void MainWindow::onFailure(const RunFailure& f) {
   if (f.kind == RunFailure::Kind::Unstable) msg += " -- the plots show the last stable run";
   // The plots and Results keep the last good run: say so on them, until a run of
   // the document succeeds again.
-  if (f.kind != RunFailure::Kind::Cancelled && runner_->latest()) {
+  if (f.kind != RunFailure::Kind::Cancelled && runner_->latest() && !capture_->shown()) {
     const QString why = f.kind == RunFailure::Kind::Unstable
                             ? "Stale: the last run was unstable; this is the last stable run"
                             : "Stale: the edited scenario cannot run; this is the last run that did";
@@ -351,6 +360,11 @@ void MainWindow::updateTitle() {
   const QString file = doc_->fileName();
   QString t = "ContourLab";
   if (!name.isEmpty()) t = name + " — " + t;
+  if (const ShownCapturePtr c = capture_ ? capture_->shown() : nullptr)
+    t = QString("capture %1 (%2 samples, %3 s) vs %4")
+            .arg(c->name())
+            .arg(c->samples())
+            .arg(formatReadout(c->durationS(), 4), t);
   if (!file.isEmpty()) t += " [" + file + "]";
   if (doc_->isModified()) t = "* " + t;
   setWindowTitle(t);
@@ -373,7 +387,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
   if (!e->mimeData()->hasUrls()) return;
   for (const QUrl& u : e->mimeData()->urls()) {
     const QString f = u.toLocalFile();
-    if (f.endsWith(".json", Qt::CaseInsensitive) || !pathTypeForFile(f).isEmpty()) {
+    if (f.endsWith(".json", Qt::CaseInsensitive) || !pathTypeForFile(f).isEmpty() ||
+        opensAsCapture(captureKind(f))) {
       e->acceptProposedAction();
       return;
     }

@@ -20,12 +20,14 @@ class QMenu;
 namespace cl::gui {
 
 class Autosave;
+class CaptureSession;
 class CentralViews;
 class CompareDialog;
 class ControlPanel;
 class CuttingPanel;
 class DrawModel;
 class DrawTool;
+class IdentifyDialog;
 class MachinePanel;
 class PathPanel;
 class ResultsPanel;
@@ -59,6 +61,18 @@ class MainWindow : public QMainWindow {
   // As a user opens a scenario (menus, drop): asks first when there is unsaved
   // work (maybeSave), then opens. False if the user cancelled or it failed.
   bool openWithPrompt(const QString& file, QString* error = nullptr);
+  // File > Open capture… (widgets/capture): reads and analyses a recording off the
+  // GUI thread; captureShown() or captureFailed() follows. False at once (with
+  // *error) for a file that cannot be a capture by itself.
+  bool openCapture(const QString& file, QString* error = nullptr);
+  // Back to the simulated run of the scenario.
+  void closeCapture();
+  CaptureSession* captureSession() const { return capture_; }
+  // Tools > Identify…: the dialog on the shown capture.
+  IdentifyDialog* showIdentify();
+  // The result the plots, Results, report and exports show: the capture's
+  // analysis while one is shown, else the scenario's latest run.
+  RunOutputPtr shownResult() const;
   // Unsaved work (edits, a drawn or G-code path, a trained net): asks Save /
   // Discard / Cancel; true when it is fine to replace the document.
   bool maybeSave(const QString& before);
@@ -103,6 +117,10 @@ class MainWindow : public QMainWindow {
   // A result reached the plots and tables (screenshots and tests wait for it).
   void resultShown(quint64 id);
   void runEnded(quint64 id, bool ok);
+  // A capture reached the plots (name as in the title), or could not be opened
+  // ("error: FILE:LINE:COL: ...").
+  void captureShown(const QString& name);
+  void captureFailed(const QString& message);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -115,6 +133,9 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void buildMenus();
   void buildFileMenu();
+  void buildCaptureActions(QMenu* file, QMenu* view, QMenu* tools);  // main_window_capture.cpp
+  void showCaptureResult();
+  void actOpenCapture();
   void setupAutosave();
   bool offerRecovery();
   void rebuildRecentMenu();
@@ -153,6 +174,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* docks_[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
   QMenu* recentMenu_ = nullptr;
   CompareDialog* compare_ = nullptr;
+  CaptureSession* capture_ = nullptr;
+  IdentifyDialog* identify_ = nullptr;
   Autosave* autosave_ = nullptr;
   QTimer progressDelay_;
   QString lastExportDir_;

@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include "capture/capture_load.h"
 #include "document/rebase.h"
 #include "document/scenario_document.h"
 #include "draw/draw_tool.h"
@@ -77,6 +78,7 @@ void MainWindow::buildMenus() {
   QMenu* tools = menuBar()->addMenu("&Tools");
   tools->addAction("&Compare estimators and controllers…", QKeySequence("Ctrl+Shift+C"), this,
                    [this]() { showCompare(); });
+  buildCaptureActions(menuBar()->actions().front()->menu(), view, tools);
 
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&User guide", QKeySequence::HelpContents, this, [this]() { ::cl::help::openUserGuide(this); });
@@ -245,6 +247,9 @@ bool MainWindow::offerRecovery() {
 }
 
 bool MainWindow::openAnyFile(const QString& file, QString* error) {
+  // A recording (capture JSON, trace.csv, named capture columns, halscope log)
+  // opens as a capture; other tables stay path files.
+  if (opensAsCapture(captureKind(file))) return openCapture(file, error);
   if (file.endsWith(".json", Qt::CaseInsensitive)) return openWithPrompt(file, error);
   QString err;
   if (pathPanel_->usePathFile(file, &err)) {
@@ -343,7 +348,7 @@ void MainWindow::actExportPlots() {
 }
 
 void MainWindow::actExportTrace() {
-  const RunOutputPtr out = runner_->latest();
+  const RunOutputPtr out = shownResult();
   if (!out) return status_->showError("no result to export yet");
   const QString f = QFileDialog::getSaveFileName(this, "Export trace", suggestedName("csv"), "CSV (*.csv)");
   if (f.isEmpty()) return;
@@ -354,7 +359,7 @@ void MainWindow::actExportTrace() {
 }
 
 void MainWindow::actExportMetrics() {
-  const RunOutputPtr out = runner_->latest();
+  const RunOutputPtr out = shownResult();
   if (!out) return status_->showError("no result to export yet");
   const QString f = QFileDialog::getSaveFileName(this, "Export metrics", suggestedName("json"),
                                                  "JSON (*.json);;CSV (*.csv);;Markdown (*.md)");

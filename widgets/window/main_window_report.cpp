@@ -13,16 +13,18 @@
 namespace cl::gui {
 
 bool MainWindow::exportReport(const QString& file, QString* error) {
-  const RunOutputPtr out = runner_->latest();
+  const RunOutputPtr out = shownResult();
   if (!out) {
     if (error) *error = "no result to report yet";
     return false;
   }
-  return writeReportPdf(runReport(*out, views_->reportPlots(), titleOf(out->scenario)), file, error);
+  const QString title = out != runner_->latest() ? "capture: " + QString::fromStdString(out->scenario.name)
+                                                 : titleOf(out->scenario);
+  return writeReportPdf(runReport(*out, views_->reportPlots(), title), file, error);
 }
 
 void MainWindow::actExportReport() {
-  if (!runner_->latest()) return status_->showError("no result to report yet");
+  if (!shownResult()) return status_->showError("no result to report yet");
   const QString f = QFileDialog::getSaveFileName(this, "Export report", suggestedName("pdf"), "PDF (*.pdf)");
   if (f.isEmpty()) return;
   const QString file = f.endsWith(".pdf", Qt::CaseInsensitive) ? f : f + ".pdf";

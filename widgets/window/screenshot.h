@@ -20,9 +20,11 @@ class ScreenshotTaker : public QObject {
   static constexpr int kSettleMs = 400;
 
   ScreenshotTaker(MainWindow* window, const QString& file, QObject* parent = nullptr);
+  // Takes the screenshot after the settle time (the first result does it too;
+  // --capture calls it once the capture and its overlay are shown).
+  void arm();
 
  private:
-  void arm();
   void take();
 
   MainWindow* window_;
