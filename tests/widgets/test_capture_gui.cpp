@@ -19,6 +19,7 @@
 #include <QTest>
 #include <QTableWidget>
 #include <QUndoStack>
+#include <QTimer>
 #include <QUrl>
 
 #include <cmath>
@@ -339,4 +340,66 @@ TEST(CaptureGui, IdentifyCancelStopsWithinASecond) {
   EXPECT_EQ(dlg->result(), nullptr);
   EXPECT_FALSE(dlg->applyButton()->isEnabled());
   EXPECT_TRUE(dlg->statusText().startsWith("Cancelled")) << dlg->statusText().toStdString();
+}
+
+// A 10^6-row recording loads off the GUI thread: the event loop keeps turning
+// (no gap over 200 ms between 10 ms timer ticks) while it is read and analysed,
+// and the plots then show all of it.
+TEST(CaptureGui, MillionRowCaptureLoadsWithoutBlockingTheWindow) {
+  const QString dir = test::tempDir();
+  constexpr int kRows = 1000000;
+  const double w0 = 6.2;  // rad/s: 62 mm/s on R = 10 mm
+  {
+    std::string text = "t,xr,yr,x,y\n";
+    text.reserve(static_cast<std::size_t>(kRows) * 48);
+    char buf[160];
+    for (int k = 0; k < kRows; ++k) {
+      const double t = k * 0.001, a = w0 * t, b = w0 * (t - 0.02);
+      const int n = std::snprintf(buf, sizeof buf, "%.3f,%.6f,%.6f,%.6f,%.6f\n", t, 10 * std::cos(a),
+                                  10 * std::sin(a), 10.01 * std::cos(b), 10.01 * std::sin(b));
+      text.append(buf, static_cast<std::size_t>(n));
+    }
+    writeFile(dir + "/big.csv", QByteArray::fromStdString(text));
+  }
+  const int turns = static_cast<int>(kRows * 0.001 * w0 / (2 * M_PI)) + 1;
+  writeFile(dir + "/big.json",
+            QString(R"({"name": "big", "capture": {"file": "big.csv"}, "path": {"type": "circle", "center": [0, 0],
+                "radius": 10, "start_deg": 0, "ccw": true, "turns": %1}})")
+                .arg(turns)
+                .toUtf8());
+  MainWindow w(WindowOptions{false});
+  w.show();
+  QTest::qWait(300);  // the window's first layout and paint are not the capture's
+  QSignalSpy shown(&w, &MainWindow::captureShown), failed(&w, &MainWindow::captureFailed);
+  QElapsedTimer clock, tick;
+  qint64 maxGap = 0, maxGapAll = 0;  // while loading; including the hand-over to the plots
+  QTimer beat;
+  beat.setInterval(10);
+  QObject::connect(&beat, &QTimer::timeout, [&]() {
+    const qint64 gap = tick.restart();
+    maxGapAll = std::max(maxGapAll, gap);
+    if (w.captureSession()->busy()) maxGap = std::max(maxGap, gap);
+  });
+  clock.start();
+  tick.start();
+  beat.start();
+  ASSERT_TRUE(w.openCapture(dir + "/big.json"));
+  ASSERT_TRUE(test::waitUntil([&]() { return shown.count() + failed.count() > 0; }, 60000));
+  beat.stop();
+  ASSERT_EQ(shown.count(), 1) << (failed.count() ? failed[0][0].toString().toStdString() : "");
+  const qint64 loadMs = clock.elapsed();
+  const ShownCapturePtr c = w.captureSession()->shown();
+  EXPECT_EQ(c->samples(), static_cast<std::size_t>(kRows));
+  // The actual position is 10 um outside the circle everywhere: the exact error.
+  EXPECT_NEAR(c->output->result.metrics.contour.peak, 0.01, 1e-6);
+  EXPECT_NEAR(c->output->result.metrics.contour.mean, 0.01, 1e-6);
+  std::printf("10^6-row capture: shown after %lld ms (read %.0f ms, analysed %.0f ms), longest GUI gap %lld ms "
+              "while loading, %lld ms with the hand-over to the plots\n",
+              static_cast<long long>(loadMs), c->readMs, c->analyseMs, static_cast<long long>(maxGap),
+              static_cast<long long>(maxGapAll));
+  EXPECT_LT(maxGap, 200);
+  // Drawing it stays thinned to the pixel width.
+  w.views()->setView("time");
+  w.views()->contour()->replotNow();
+  EXPECT_LT(w.views()->contour()->plottedPoints(), 20000);
 }
