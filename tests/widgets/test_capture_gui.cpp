@@ -31,6 +31,7 @@
 #include "capture/identify_dialog.h"
 #include "document/scenario_document.h"
 #include "export/result_export.h"
+#include "plots/polar_plot.h"
 #include "plots/series_plot.h"
 #include "plots/xy_plot.h"
 #include "runner/sim_runner.h"
@@ -142,6 +143,9 @@ TEST(CaptureGui, RecordedRunShowsTheRunsMetricsAndAZeroResidual) {
   EXPECT_EQ(ce->series()[1].color, ce->series()[0].color);
   EXPECT_EQ(ce->series()[2].name, "residual (measured - simulated)");
   EXPECT_TRUE(w.views()->xy()->hasSimulatedOverlay());
+  w.views()->polar()->replotNow();
+  EXPECT_EQ(w.views()->polar()->directionCurves(), 1);
+  EXPECT_EQ(w.views()->polar()->simulatedCurves(), 1);
   const OverlayPtr ov = w.captureSession()->overlay();
   ASSERT_TRUE(ov);
   EXPECT_EQ(ov->overlapSamples, cap->result.trace.size());
@@ -154,6 +158,8 @@ TEST(CaptureGui, RecordedRunShowsTheRunsMetricsAndAZeroResidual) {
   EXPECT_FALSE(w.views()->overlay());
   EXPECT_EQ(w.views()->contour()->series()[0].name, "real (exact, signed)");
   EXPECT_FALSE(w.views()->xy()->hasSimulatedOverlay());
+  w.views()->polar()->replotNow();
+  EXPECT_EQ(w.views()->polar()->simulatedCurves(), 0);
   w.captureSession()->setOverlayVisible(true);
   EXPECT_TRUE(w.views()->overlay());
 
@@ -289,6 +295,8 @@ TEST(CaptureGui, IdentifyRecoversThePlantAndApplyIsOneUndoStep) {
   EXPECT_FALSE(dlg->table()->item(0, 3)->text().isEmpty());
   EXPECT_TRUE(dlg->applyButton()->isEnabled());
 
+  if (qEnvironmentVariableIsSet("CONTOURLAB_SHOTS"))
+    dlg->grab().save(qEnvironmentVariable("CONTOURLAB_SHOTS") + "/identify_dialog.png");
   dlg->applyButton()->click();
   EXPECT_EQ(w.document()->undoStack()->count(), steps + 1);
   EXPECT_EQ(plantValue(w, 0, "time_constant_s"), id->axes[0].params[0]);

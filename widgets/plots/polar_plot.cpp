@@ -51,6 +51,11 @@ PolarPlot::PolarPlot(QWidget* parent) : PlotWidget("Polar (ballbar)", parent) {
     c->setPen(QPen(modelColor("actual"), 1.5));
   }
   trace_[0]->setName("radial deviation");
+  for (QCPCurve*& c : simTrace_) {
+    c = new QCPCurve(plot_->xAxis, plot_->yAxis);
+    c->setVisible(false);
+    c->removeFromLegend();
+  }
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
 
   // The diagnosis of a circular test beside the plot (hidden for other paths).
@@ -131,7 +136,7 @@ void PolarPlot::buildGrid() {
   }
 }
 
-void PolarPlot::setResult(const RunOutputPtr& out) {
+void PolarPlot::setResult(const RunOutputPtr& out, const OverlayPtr& overlay) {
   out_ = out;
   hideCrosshair();
   data_.reset();
@@ -141,17 +146,24 @@ void PolarPlot::setResult(const RunOutputPtr& out) {
   for (int i = 0; i < 2; ++i) {
     px_[i].clear();
     py_[i].clear();
+    spx_[i].clear();
+    spy_[i].clear();
   }
-  auto place = [this](int i, const std::vector<double>& angleDeg, const std::vector<double>& dr) {
-    px_[i].resize(dr.size());
-    py_[i].resize(dr.size());
+  auto placeIn = [this](std::vector<double>& x, std::vector<double>& y, const std::vector<double>& angleDeg,
+                        const std::vector<double>& dr) {
+    x.resize(dr.size());
+    y.resize(dr.size());
     for (std::size_t k = 0; k < dr.size(); ++k) {
       const double a = angleDeg[k] * std::numbers::pi / 180;
       const double rho = kZeroRing + dr[k] / division_;
-      px_[i][k] = rho * std::cos(a);
-      py_[i][k] = rho * std::sin(a);
+      x[k] = rho * std::cos(a);
+      y[k] = rho * std::sin(a);
     }
   };
+  auto place = [&](int i, const std::vector<double>& angleDeg, const std::vector<double>& dr) {
+    placeIn(px_[i], py_[i], angleDeg, dr);
+  };
+  const RunOutputPtr sim = overlay ? overlay->simulated : nullptr;
   const Json& path = out_ ? out_->scenario.path : Json();
   const bool isTest = path.is_object() && path.contains("type") && path["type"] == "circular_test";
   if (out_ && isTest) {
@@ -191,6 +203,23 @@ void PolarPlot::setResult(const RunOutputPtr& out) {
                      .arg(runs, micro(rep.Gb), micro(rep.H))
                      .arg(rep.lsqBoth.r, 0, 'f', 6)
                      .arg(micro(division_));
+      if (sim) {
+        // The simulated run analysed the same way, on the measured scale.
+        try {
+          const Trace& st = sim->result.trace;
+          analysis::Recording rec;
+          rec.t = &st.t;
+          rec.ref = st.ref;
+          rec.pos = st.pos;
+          const auto simTest = analysis::analyseRecordedCircularTest(test_->spec, test_->feed, rec);
+          for (std::size_t i = 0; i < simTest.runs.size() && i < 2; ++i) {
+            report::deviationAboutLsq(simTest, i, ang, dr);
+            placeIn(spx_[i], spy_[i], ang, dr);
+          }
+        } catch (const std::exception&) {
+          // A simulated run that is no circular test has no overlay here.
+        }
+      }
     }
   } else if (out_) {
     if (auto c = nominalCircle(out_->scenario.path, out_->referencePolyline)) {
@@ -199,6 +228,12 @@ void PolarPlot::setResult(const RunOutputPtr& out) {
       const double peak = std::max(std::fabs(data_->fig.radialDevMax), std::fabs(data_->fig.radialDevMin));
       division_ = niceCeil(std::max(peak, 1e-7) / kDivisions);
       place(0, data_->angleDeg, data_->deviation);
+      if (sim && sim->result.trace.size() > 0) {
+        // About the same nominal circle, on the measured scale.
+        const Trace& st = sim->result.trace;
+        const BallbarData sd = ballbar(*c, st.pos[0].data(), st.pos[1].data(), st.size());
+        placeIn(spx_[0], spy_[0], sd.angleDeg, sd.deviation);
+      }
       const BallbarFigures& f = data_->fig;
       figures_ = QString("Nominal circle: R = %1 mm, centre (%2, %3) mm\n"
                          "Circular deviation G (LSQ centre): %4\n"
@@ -243,6 +278,13 @@ void PolarPlot::fillDiagnosis() {
   }
 }
 
+int PolarPlot::simulatedCurves() const {
+  int n = 0;
+  for (const QCPCurve* c : simTrace_)
+    if (c->visible() && c->dataCount() > 0) ++n;
+  return n;
+}
+
 int PolarPlot::directionCurves() const {
   int n = 0;
   for (const QCPCurve* c : trace_)
@@ -270,6 +312,11 @@ void PolarPlot::rebuild(bool fit) {
       c->data()->clear();
       c->setVisible(false);
     }
+    for (QCPCurve* c : simTrace_) {
+      c->data()->clear();
+      c->setVisible(false);
+      c->removeFromLegend();
+    }
     setMessage(!out_ ? "no result yet"
                : !error_.isEmpty()
                    ? "The circular test cannot be analysed:\n" + error_
@@ -296,10 +343,26 @@ void PolarPlot::rebuild(bool fit) {
       trace_[i]->setPen(QPen(modelColor("actual"), 1.5));
       trace_[i]->setName("radial deviation");
     }
+    const bool withSim = !spx_[i].empty();
+    if (withSim) trace_[i]->setName("measured" + (test_ ? ": " + trace_[i]->name() : QString()));
     trace_[i]->addToLegend();
     QVector<double> tx, ty;
     thinXY(px_[i].data(), py_[i].data(), px_[i].size(), ppu, ppu, 0.5, tx, ty);
     trace_[i]->setData(tx, ty);
+    // Same colour, dashed: the simulated run of the same direction.
+    QCPCurve* sc = simTrace_[i];
+    sc->setVisible(withSim);
+    if (!withSim) {
+      sc->data()->clear();
+      sc->removeFromLegend();
+      continue;
+    }
+    sc->setPen(QPen(trace_[i]->pen().color(), 1.5, Qt::DashLine));
+    sc->setName("simulated" + (test_ ? ": " + dirLabel(test_->runs[static_cast<std::size_t>(i)].direction)
+                                     : QString()));
+    sc->addToLegend();
+    thinXY(spx_[i].data(), spy_[i].data(), spx_[i].size(), ppu, ppu, 0.5, tx, ty);
+    sc->setData(tx, ty);
   }
   for (int i = -kDivisions; i <= kDivisions; ++i) {
     auto* t = new QCPItemText(plot_);

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "ballbar/circular_test.h"
+#include "capture/overlay.h"
 #include "plots/ballbar.h"
 #include "plots/plot_widget.h"
 #include "runner/run_types.h"
@@ -27,7 +28,12 @@ class PolarPlot : public PlotWidget {
   Q_OBJECT
  public:
   explicit PolarPlot(QWidget* parent = nullptr);
-  void setResult(const RunOutputPtr& out);
+  // With an overlay (a capture shown with a scenario loaded) the simulated run's
+  // radial deviation is drawn dashed in the colour of the measured one, about
+  // the same circle and on the same scale; the figures stay the measured ones.
+  void setResult(const RunOutputPtr& out, const OverlayPtr& overlay = nullptr);
+  // For tests: the simulated curves with data.
+  int simulatedCurves() const;
   // The figures of the last result (the first direction of a circular test);
   // nullopt when its path is not a circle.
   const std::optional<BallbarData>& data() const { return data_; }
@@ -59,7 +65,9 @@ class PolarPlot : public PlotWidget {
   QString figures_;
   double division_ = 1e-3;
   std::vector<double> px_[2], py_[2];  // every sample in display coordinates, per direction
+  std::vector<double> spx_[2], spy_[2];  // the simulated overlay, likewise (empty: none)
   QCPCurve* trace_[2] = {nullptr, nullptr};
+  QCPCurve* simTrace_[2] = {nullptr, nullptr};
   QCPCurve* zero_ = nullptr;
   std::vector<QCPCurve*> rings_;
   std::vector<QCPCurve*> spokes_;

@@ -248,7 +248,7 @@ void CentralViews::setOverlay(const OverlayPtr& overlay) {
   if (overlay == overlay_) return;
   overlay_ = overlay;
   // The views that draw it take it now (the one on screen) or when shown.
-  for (int i : {0, 2, 3}) pending_[i] = true;
+  for (int i : {0, 1, 2, 3}) pending_[i] = true;
   deliver(tabs_->currentIndex());
 }
 
@@ -260,7 +260,7 @@ void CentralViews::deliver(int i) const {
       xy_->setSimulatedOverlay(overlay_ ? overlay_->simulated : nullptr);
       xy_->setResult(latest_);
       break;
-    case 1: polar_->setResult(latest_); break;
+    case 1: polar_->setResult(latest_, overlay_); break;
     case 2: contour_->setResult(latest_, overlay_); break;
     case 3: tracking_->setResult(latest_, overlay_); break;
     case 4: effort_->setResult(latest_); break;

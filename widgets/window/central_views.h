@@ -35,7 +35,7 @@ class CentralViews : public QWidget {
   ~CentralViews() override;
 
   void setResult(const RunOutputPtr& out);
-  // The simulated run laid over a shown capture (null: none), in the XY,
+  // The simulated run laid over a shown capture (null: none), in the XY, polar,
   // contour-error and tracking views (widgets/capture/overlay.h).
   void setOverlay(const OverlayPtr& overlay);
   OverlayPtr overlay() const { return overlay_; }
