@@ -256,6 +256,33 @@ TEST(CaptureGui, DroppedCaptureFilesOpen) {
   EXPECT_NEAR(w.shownResult()->result.metrics.contour.peak, circlePeak, 1e-4);
 }
 
+// A halscope log opens by itself: its joint.N.motor-pos-cmd / -fb channels are
+// the commanded and actual X and Y, its sampling period the time base.
+TEST(CaptureGui, HalscopeLogOpensWithItsChannelNames) {
+  const QString dir = test::tempDir();
+  QByteArray text = "# Sampling period is 1000000 ns\n"
+                    "joint.1.motor-pos-fb;joint.0.motor-pos-cmd;spindle.0.speed-out;joint.0.motor-pos-fb;"
+                    "joint.1.motor-pos-cmd\n";
+  for (int k = 0; k < 500; ++k) {
+    const double a = k * 0.003, b = (k - 20) * 0.003;  // 20 samples of lag on a 10 mm circle
+    const double bb = std::max(b, 0.0);
+    text += QString::asprintf("%.14f;%.14f;%.14f;%.14f;%.14f\n", 10.005 * std::sin(bb), 10 * std::cos(a), 1000.0,
+                              10.005 * std::cos(bb), 10 * std::sin(a))
+                .toUtf8();
+  }
+  writeFile(dir + "/scope.txt", text);
+  EXPECT_EQ(captureKind(dir + "/scope.txt"), CaptureKind::Halscope);
+  MainWindow w(WindowOptions{false});
+  QSignalSpy shown(&w, &MainWindow::captureShown), failed(&w, &MainWindow::captureFailed);
+  ASSERT_TRUE(w.openAnyFile(dir + "/scope.txt"));
+  ASSERT_TRUE(waitForCapture(w, shown, failed)) << (failed.count() ? failed[0][0].toString().toStdString() : "");
+  const ShownCapturePtr c = w.captureSession()->shown();
+  EXPECT_EQ(c->samples(), 500u);
+  EXPECT_NEAR(c->durationS(), 0.499, 1e-12);
+  EXPECT_NEAR(c->capture->data.ref[0][1], 10 * std::cos(0.003), 1e-13);  // %.14f as halscope prints
+  EXPECT_NEAR(c->capture->data.pos[1][30], 10.005 * std::sin(0.03), 1e-13);
+}
+
 // Identify on a noise-free recording of known plants recovers them; Apply to
 // Machine writes them into the document as ONE undo step, and undo restores.
 TEST(CaptureGui, IdentifyRecoversThePlantAndApplyIsOneUndoStep) {
