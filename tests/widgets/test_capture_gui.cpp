@@ -63,9 +63,12 @@ const char* kScenario = R"({"name": "known plants", "sampling_time_s": 0.001,
                  "controller": {"type": "pid", "kp": 5, "ki": 0, "kd": 0.1}}},
   "compare_estimators": ["tangent", "circle"]})";
 
+// With the machine's controllers (the identified scenario re-simulates with them).
 const char* kCaptureOfTrace = R"({"name": "recorded circle",
   "capture": {"file": "trace.csv", "format": "trace"},
   "path": {"type": "circle", "center": [0, 0], "radius": 10, "start_deg": 0, "ccw": true, "turns": 1},
+  "axes": {"x": {"controller": {"type": "pid", "kp": 5, "ki": 0, "kd": 0.1}},
+           "y": {"controller": {"type": "pid", "kp": 5, "ki": 0, "kd": 0.1}}},
   "compare_estimators": ["tangent", "circle"]})";
 
 bool waitForRun(MainWindow& w) {
@@ -335,6 +338,30 @@ TEST(CaptureGui, IdentifyRecoversThePlantAndApplyIsOneUndoStep) {
   EXPECT_EQ(plantValue(w, 0, "time_constant_s"), 0.1);
   EXPECT_EQ(plantValue(w, 1, "gain_per_s"), 20.0);
   EXPECT_EQ(plantValue(w, 0, "gain_per_s"), 10.0);
+
+  // Open as scenario: identified.json becomes the document (the unsaved edits
+  // are asked about first), and its run overlays the capture closely.
+  QStringList asked;
+  w.ask = [&asked](const QString& title, const QString&, QMessageBox::StandardButtons) {
+    asked << title;
+    return QMessageBox::Discard;
+  };
+  const RunOutputPtr before = w.runner()->latest();
+  ASSERT_TRUE(dlg->openButton()->isEnabled());
+  dlg->openButton()->click();
+  EXPECT_EQ(asked.size(), 1);
+  EXPECT_EQ(w.document()->scenario().name, "identified from recorded circle");
+  EXPECT_EQ(plantValue(w, 1, "time_constant_s"), id->axes[1].params[0]);
+  ASSERT_TRUE(test::waitUntil([&]() { return w.runner()->latest() != before && !w.runner()->busy(); }));
+  const OverlayPtr ov = w.captureSession()->overlay();
+  ASSERT_TRUE(ov);
+  EXPECT_EQ(ov->simulated, w.runner()->latest());
+  EXPECT_GT(ov->overlapSamples, 1000u);
+  // The re-simulation follows the recording to nanometres (the trace's 10
+  // digits and the fitted plants' last digits; measured 1.6 nm peak).
+  EXPECT_LT(ov->residualPeak, 1e-5);
+  std::printf("identified scenario over its capture: residual rms %.3g um, peak %.3g um\n",
+              ov->residualRms * 1000, ov->residualPeak * 1000);
 }
 
 // Cancel stops a long fit within a second and leaves nothing to apply.

@@ -108,11 +108,16 @@ IdentifyDialog::IdentifyDialog(std::shared_ptr<const capture::LoadedCapture> cap
   apply_ = buttons->addButton("Apply to Machine", QDialogButtonBox::ApplyRole);
   apply_->setToolTip("Write the fitted plants into the scenario's axes (Machine dock): one undo step");
   apply_->setEnabled(false);
+  open_ = buttons->addButton("Open as scenario", QDialogButtonBox::ActionRole);
+  open_->setToolTip("Make the identified model the scenario: the capture's path, feed and controllers with the "
+                    "fitted plants (identified.json of contourlab-cli identify); its run overlays the capture");
+  open_->setEnabled(false);
   buttons->addButton(QDialogButtonBox::Close);
   lay->addWidget(buttons);
   connect(run_, &QPushButton::clicked, this, &IdentifyDialog::start);
   connect(cancelButton_, &QPushButton::clicked, this, &IdentifyDialog::cancel);
   connect(apply_, &QPushButton::clicked, this, [this]() { apply(); });
+  connect(open_, &QPushButton::clicked, this, [this]() { openAsScenario(); });
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   resize(620, 480);
   setCapture(std::move(capture));
@@ -133,6 +138,7 @@ void IdentifyDialog::setCapture(std::shared_ptr<const capture::LoadedCapture> ca
   table_->setRowCount(0);
   verdict_->hide();
   apply_->setEnabled(false);
+  open_->setEnabled(false);
   if (!capture_) {
     source_->setText("No capture is shown: File > Open capture… first.");
     run_->setEnabled(false);
@@ -155,7 +161,10 @@ void IdentifyDialog::setBusy(bool on) {
   family_->setEnabled(!on);
   deadTime_->setEnabled(!on);
   cancelButton_->setEnabled(on);
-  if (on) apply_->setEnabled(false);
+  if (on) {
+    apply_->setEnabled(false);
+    open_->setEnabled(false);
+  }
 }
 
 void IdentifyDialog::start() {
@@ -266,9 +275,14 @@ void IdentifyDialog::showResult() {
   table_->resizeColumnsToContents();
   // The core's own verdict, as the CLI prints it.
   if (!poor.isEmpty() || !id.converged()) {
-    QString text;
-    for (const QString& line : QString::fromStdString(capture::identifyReport(id)).split('\n'))
-      if (line.contains("POOR FIT") || line.contains("not converge")) text += line.trimmed() + "\n";
+    QString text, axis;
+    for (const QString& line : QString::fromStdString(capture::identifyReport(id)).split('\n')) {
+      if (line.startsWith("axis ")) axis = line.mid(5, 1).toUpper();
+      if (line.contains("DID NOT CONVERGE")) text += axis + ": the fit did not converge (best fit shown)\n";
+      // The CLI's wording, with the dialog's name for the family choice.
+      if (line.contains("POOR FIT"))
+        text += axis + ": " + line.trimmed().replace("try another --plant", "try another plant family") + "\n";
+    }
     if (text.isEmpty())
       text = QString("POOR FIT on %1: NRMSE above %2, this plant family does not explain the recording")
                  .arg(poor.join(", "))
@@ -277,9 +291,22 @@ void IdentifyDialog::showResult() {
     verdict_->show();
   }
   apply_->setEnabled(doc_ != nullptr);
+  open_->setEnabled(true);
 }
 
 QString IdentifyDialog::statusText() const { return status_->text(); }
+
+bool IdentifyDialog::openAsScenario() {
+  if (!result_ || !capture_) return false;
+  const Json j = capture::identifiedScenarioJson(*capture_, *result_);
+  const QString base = QString::fromStdString(capture_->baseDir.empty() ? std::string(".") : capture_->baseDir);
+  status_->setText(capture_->axes.empty()
+                       ? "The capture names no controllers (\"axes\"): the identified scenario runs the default "
+                         "PID, so its overlay shows the model with that controller, not the machine's."
+                       : "Opened the identified scenario: its run overlays the capture.");
+  emit scenarioRequested(QString::fromStdString(j.dump(2)), base + "/(identified).json");
+  return true;
+}
 
 bool IdentifyDialog::apply() {
   if (!result_ || !doc_) return false;

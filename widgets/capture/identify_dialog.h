@@ -48,16 +48,24 @@ class IdentifyDialog : public QDialog {
   QString statusText() const;
   // Apply to Machine (the button): false when there is nothing to apply.
   bool apply();
+  // Open as scenario (the button): asks for identifiedScenarioJson() of the last
+  // result (the capture's path and controllers with the fitted plants, what
+  // `identify` writes as identified.json) to become the document.
+  bool openAsScenario();
 
   QComboBox* familyBox() const { return family_; }
   QSpinBox* deadTimeBox() const { return deadTime_; }
   QTableWidget* table() const { return table_; }
   QPushButton* applyButton() const { return apply_; }
+  QPushButton* openButton() const { return open_; }
 
  signals:
   // The fit ended: ok, cancelled or failed (statusText() says which).
   void finished(bool ok);
   void applied(int axes);
+  // The identified scenario (JSON text) and the file name its relative paths
+  // resolve against; the main window opens it (asking about unsaved work first).
+  void scenarioRequested(const QString& json, const QString& baseFile);
 
  private:
   void onDone(const std::shared_ptr<capture::Identification>& id, const QString& error, bool cancelled,
@@ -80,6 +88,7 @@ class IdentifyDialog : public QDialog {
   QPushButton* run_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QPushButton* apply_ = nullptr;
+  QPushButton* open_ = nullptr;
   QTableWidget* table_ = nullptr;
 };
 

@@ -12,6 +12,7 @@
 #include "capture/capture_session.h"
 #include "capture/identify_dialog.h"
 #include "document/scenario_document.h"
+#include "io/scenario_io.h"
 #include "panels/results_panel.h"
 #include "runner/sim_runner.h"
 #include "util/number_format.h"
@@ -162,6 +163,15 @@ IdentifyDialog* MainWindow::showIdentify() {
     identify_ = new IdentifyDialog(c ? c->capture : nullptr, doc_, this);
     connect(identify_, &IdentifyDialog::applied, this, [this](int n) {
       status_->showMessage(QString("Identified plants applied to %1 axes (Edit > Undo takes them back)").arg(n));
+    });
+    connect(identify_, &IdentifyDialog::scenarioRequested, this, [this](const QString& json, const QString& base) {
+      if (!maybeSave("opening the identified scenario")) return;
+      try {
+        doc_->load(io::readScenarioText(json.toStdString(), base.toStdString()), QString());
+        status_->showMessage("Opened the identified scenario: its run is the capture's overlay");
+      } catch (const std::exception& e) {
+        status_->showError("could not open the identified scenario: " + QString::fromUtf8(e.what()));
+      }
     });
   } else if (!identify_->busy()) {
     identify_->setCapture(c ? c->capture : nullptr);
