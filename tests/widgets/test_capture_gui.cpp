@@ -364,6 +364,46 @@ TEST(CaptureGui, IdentifyRecoversThePlantAndApplyIsOneUndoStep) {
               ov->residualRms * 1000, ov->residualPeak * 1000);
 }
 
+// The wrong family: a type-1 drive fitted to axes with Coulomb and Stribeck
+// friction shows the core's plain verdict; the right family does not.
+TEST(CaptureGui, IdentifySaysPlainlyWhenTheFamilyDoesNotFit) {
+  MainWindow w(WindowOptions{false});
+  const QString dir = test::tempDir();
+  QByteArray scen(kScenario);
+  scen.replace(R"({"type": "type1", "time_constant_s": 0.045, "gain_per_s": 10.0})",
+               R"({"type": "mass_friction", "mass_kg": 0.45, "viscous": 0.01, "coulomb_n": 3, "static_n": 1, "stribeck": 2})");
+  scen.replace(R"({"type": "type1", "time_constant_s": 0.065, "gain_per_s": 11.5})",
+               R"({"type": "mass_friction", "mass_kg": 0.65, "viscous": 0.01, "coulomb_n": 4, "static_n": 1.5, "stribeck": 2})");
+  scen.replace(R"("ki": 0, "kd": 0.1)", R"("ki": 20, "kd": 0.01)");  // seed 000 Table 1
+  ASSERT_TRUE(scen.contains("mass_friction"));
+  writeFile(dir + "/friction.json", scen);
+  ASSERT_TRUE(w.openScenario(dir + "/friction.json"));
+  ASSERT_TRUE(waitForRun(w));
+  ASSERT_TRUE(exportTrace(*w.runner()->latest(), dir + "/trace.csv"));
+  writeFile(dir + "/capture.json", kCaptureOfTrace);
+  QSignalSpy shown(&w, &MainWindow::captureShown), failed(&w, &MainWindow::captureFailed);
+  ASSERT_TRUE(w.openCapture(dir + "/capture.json"));
+  ASSERT_TRUE(waitForCapture(w, shown, failed));
+  IdentifyDialog* dlg = w.showIdentify();
+  QSignalSpy done(dlg, &IdentifyDialog::finished);
+  dlg->familyBox()->setCurrentIndex(dlg->familyBox()->findData("type1"));
+  dlg->start();
+  ASSERT_TRUE(test::waitUntil([&]() { return done.count() > 0; }, 60000));
+  ASSERT_NE(dlg->result(), nullptr);
+  EXPECT_GT(dlg->result()->axes[0].nrmse, capture::Identification::kPoorNrmse);
+  EXPECT_TRUE(dlg->verdictText().startsWith("X: POOR FIT")) << dlg->verdictText().toStdString();
+  EXPECT_TRUE(dlg->verdictText().contains("does not explain the recording"));
+  EXPECT_TRUE(dlg->verdictText().contains("try another plant family"));
+  if (qEnvironmentVariableIsSet("CONTOURLAB_SHOTS"))
+    dlg->grab().save(qEnvironmentVariable("CONTOURLAB_SHOTS") + "/identify_dialog_poor_fit.png");
+  dlg->familyBox()->setCurrentIndex(dlg->familyBox()->findData("mass_friction"));
+  dlg->start();
+  ASSERT_TRUE(test::waitUntil([&]() { return done.count() > 1; }, 60000));
+  ASSERT_NE(dlg->result(), nullptr);
+  EXPECT_LT(dlg->result()->axes[0].nrmse, 0.01);
+  EXPECT_EQ(dlg->verdictText(), QString());
+}
+
 // Cancel stops a long fit within a second and leaves nothing to apply.
 TEST(CaptureGui, IdentifyCancelStopsWithinASecond) {
   MainWindow w(WindowOptions{false});

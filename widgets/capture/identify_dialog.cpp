@@ -296,6 +296,8 @@ void IdentifyDialog::showResult() {
 
 QString IdentifyDialog::statusText() const { return status_->text(); }
 
+QString IdentifyDialog::verdictText() const { return verdict_->isHidden() ? QString() : verdict_->text(); }
+
 bool IdentifyDialog::openAsScenario() {
   if (!result_ || !capture_) return false;
   const Json j = capture::identifiedScenarioJson(*capture_, *result_);

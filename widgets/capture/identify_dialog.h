@@ -46,6 +46,8 @@ class IdentifyDialog : public QDialog {
   // The last finished identification (null: none, or it failed / was cancelled).
   const capture::Identification* result() const { return result_.get(); }
   QString statusText() const;
+  // The plain verdict shown in red for a poor or unconverged fit (empty: none).
+  QString verdictText() const;
   // Apply to Machine (the button): false when there is nothing to apply.
   bool apply();
   // Open as scenario (the button): asks for identifiedScenarioJson() of the last
