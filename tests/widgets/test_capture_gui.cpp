@@ -139,12 +139,12 @@ TEST(CaptureGui, RecordedRunShowsTheRunsMetricsAndAZeroResidual) {
   w.views()->setView("time");
   ContourErrorPlot* ce = w.views()->contour();
   ASSERT_GE(ce->series().size(), 3u);
-  EXPECT_EQ(ce->series()[0].name, "measured: real (exact, signed)");
+  EXPECT_EQ(ce->series()[0].name, "measured ε (exact, signed)");
   EXPECT_EQ(ce->series()[0].style, Qt::SolidLine);
-  EXPECT_EQ(ce->series()[1].name, "simulated: real (exact, signed)");
+  EXPECT_EQ(ce->series()[1].name, "simulated ε (exact, signed)");
   EXPECT_EQ(ce->series()[1].style, Qt::DashLine);
   EXPECT_EQ(ce->series()[1].color, ce->series()[0].color);
-  EXPECT_EQ(ce->series()[2].name, "residual (measured - simulated)");
+  EXPECT_EQ(ce->series()[2].name, "residual (meas. − sim.)");
   EXPECT_TRUE(w.views()->xy()->hasSimulatedOverlay());
   w.views()->polar()->replotNow();
   EXPECT_EQ(w.views()->polar()->directionCurves(), 1);
@@ -174,7 +174,9 @@ TEST(CaptureGui, RecordedRunShowsTheRunsMetricsAndAZeroResidual) {
   EXPECT_GT(w.captureSession()->overlay()->residualPeak, 1e-5);  // the edited run differs from the recording
 
   // The report and the exports work on the capture.
-  const QString pdf = r.dir + "/report.pdf";
+  // CONTOURLAB_REPORT_OUT=FILE.pdf keeps the report to look at.
+  const QString pdf = qEnvironmentVariableIsSet("CONTOURLAB_REPORT_OUT") ? qEnvironmentVariable("CONTOURLAB_REPORT_OUT")
+                                                                         : r.dir + "/report.pdf";
   QString err;
   ASSERT_TRUE(w.exportReport(pdf, &err)) << err.toStdString();
   EXPECT_GT(QFileInfo(pdf).size(), 1000);

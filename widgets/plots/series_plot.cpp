@@ -119,11 +119,11 @@ void ContourErrorPlot::setResult(const RunOutputPtr& out, const OverlayPtr& over
   const double k = kMicronsPerMm;
   std::vector<Series> s;
   if (overlay) {
-    s.push_back({"measured: real (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine,
+    s.push_back({"measured ε (exact, signed)", modelColor("real"), scaled(tr.epsRealSigned, k), Qt::SolidLine,
                  1.8, true});
-    s.push_back({"simulated: real (exact, signed)", modelColor("real"), scaled(overlay->epsSigned, k),
+    s.push_back({"simulated ε (exact, signed)", modelColor("real"), scaled(overlay->epsSigned, k),
                  Qt::DashLine, 1.6, true});
-    s.push_back({"residual (measured - simulated)", modelColor("residual"), scaled(overlay->residual, k),
+    s.push_back({"residual (meas. − sim.)", modelColor("residual"), scaled(overlay->residual, k),
                  Qt::SolidLine, 1.3});
     // Measured against simulated only: the estimators show again with the
     // overlay hidden (View > Simulated overlay).
@@ -147,10 +147,10 @@ void TrackingPlot::setResult(const RunOutputPtr& out, const OverlayPtr& overlay)
   const Trace& tr = out->result.trace;
   std::vector<Series> s;
   for (int a = 0; a < tr.naxes; ++a) {
-    s.push_back({QString("%2e_%1 = %1_ref - %1").arg(kAxisNames[a], overlay ? "measured: " : ""),
+    s.push_back({QString("%2e_%1 = %1_ref - %1").arg(kAxisNames[a], overlay ? "measured " : ""),
                  modelColor(kAxisNames[a]), scaled(tr.err[a], kMicronsPerMm)});
     if (overlay && !overlay->err[a].empty())
-      s.push_back({QString("simulated: e_%1").arg(kAxisNames[a]), modelColor(kAxisNames[a]),
+      s.push_back({QString("simulated e_%1").arg(kAxisNames[a]), modelColor(kAxisNames[a]),
                    scaled(overlay->err[a], kMicronsPerMm), Qt::DashLine});
   }
   setSeries(tr.t, std::move(s), QString("tracking error [%1]").arg(kErrorUnit), kErrorUnit);
