@@ -30,6 +30,7 @@
 #include "capture/capture_session.h"
 #include "capture/identify_dialog.h"
 #include "document/scenario_document.h"
+#include "export/report_pdf.h"
 #include "export/result_export.h"
 #include "plots/polar_plot.h"
 #include "plots/series_plot.h"
@@ -180,6 +181,11 @@ TEST(CaptureGui, RecordedRunShowsTheRunsMetricsAndAZeroResidual) {
   QString err;
   ASSERT_TRUE(w.exportReport(pdf, &err)) << err.toStdString();
   EXPECT_GT(QFileInfo(pdf).size(), 1000);
+  const Report rep = runReport(*cap, w.views()->reportPlots(), "capture");
+  ASSERT_GE(rep.paragraphs.size(), 1);
+  EXPECT_TRUE(rep.paragraphs.contains(
+      QString("Measured: trace.csv, 2 axes, %1 samples, nominal period 1 ms, 1.214 s.").arg(cap->result.trace.size())))
+      << rep.paragraphs.join(" | ").toStdString();
 
   // Closing the capture brings back the simulated run.
   w.closeCapture();

@@ -163,6 +163,9 @@ std::shared_ptr<RunOutput> captureRunOutput(const capture::LoadedCapture& c, cap
   // The commanded geometry as written (the ballbar view recognises a circle by it).
   out->scenario.path = c.path;
   out->scenario.baseDir = c.baseDir;
+  // The recording's period (after metrics.json, which stays exactly analyse's):
+  // what the report and the views read as the scenario's T.
+  if (c.data.nominalT > 0) out->scenario.sim.set("sampling_time_s", c.data.nominalT);
   out->path = an.path;
   out->result = std::move(an.result);
   out->referencePolyline = out->path->polyline(drawTolerance(*out->path));

@@ -1,5 +1,6 @@
 #include "export/report_pdf.h"
 
+#include <QFileInfo>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
@@ -257,6 +258,17 @@ Report runReport(const RunOutput& out, const ReportPlots& views, const QString& 
                       .arg(out.result.metrics.samples)
                       .arg(s.T() * 1000.0, 0, 'g', 4)
                       .arg(s.iterations());
+  // A capture (widgets/capture) was measured: say what was recorded, not a set-up.
+  if (out.metrics.is_object() && out.metrics.value("source", std::string()) == "capture") {
+    const Json cap = out.metrics.value("capture", Json::object());
+    setup = QString("Measured: %1, %2 axes, %3 samples, nominal period %4 ms, %5 s.")
+                .arg(QFileInfo(QString::fromStdString(cap.value("file", std::string("a capture")))).fileName())
+                .arg(s.naxes())
+                .arg(out.result.metrics.samples)
+                .arg(s.T() * 1000.0, 0, 'g', 4)
+                .arg(out.result.trace.size() > 1 ? out.result.trace.t.back() - out.result.trace.t.front() : 0.0, 0,
+                     'g', 5);
+  }
   r.paragraphs << setup;
   const Json& paper = s.paper;
   if (paper.is_object() && paper.contains("values")) {
