@@ -450,6 +450,15 @@ TEST(CaptureGui, IdentifyCancelStopsWithinASecond) {
   EXPECT_EQ(dlg->result(), nullptr);
   EXPECT_FALSE(dlg->applyButton()->isEnabled());
   EXPECT_TRUE(dlg->statusText().startsWith("Cancelled")) << dlg->statusText().toStdString();
+
+  // Closing the capture during a fit cancels it too; nothing of it is shown.
+  dlg->start();
+  ASSERT_TRUE(dlg->busy());
+  w.closeCapture();
+  ASSERT_TRUE(test::waitUntil([&]() { return done.count() > 1; }, 5000));
+  EXPECT_FALSE(done[1][0].toBool());
+  EXPECT_EQ(dlg->result(), nullptr);
+  EXPECT_EQ(dlg->table()->rowCount(), 0);
 }
 
 // A 10^6-row recording loads off the GUI thread: the event loop keeps turning

@@ -206,8 +206,9 @@ void IdentifyDialog::start() {
       error = "error: identify: " + QString::fromUtf8(e.what());
     }
     const double ms = static_cast<double>(clock.elapsed());
-    QMetaObject::invokeMethod(this, [this, id, error, cancelled, ms]() { onDone(id, error, cancelled, ms); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, cap, id, error, cancelled, ms]() { onDone(cap, id, error, cancelled, ms); },
+        Qt::QueuedConnection);
   });
   connect(thread_, &QThread::finished, poll, &QObject::deleteLater);
   thread_->start();
@@ -219,7 +220,8 @@ void IdentifyDialog::cancel() {
   status_->setText("Cancelling …");
 }
 
-void IdentifyDialog::onDone(const std::shared_ptr<capture::Identification>& id, const QString& error,
+void IdentifyDialog::onDone(const std::shared_ptr<const capture::LoadedCapture>& of,
+                            const std::shared_ptr<capture::Identification>& id, const QString& error,
                             bool cancelled, double ms) {
   if (thread_) {
     thread_->wait();
@@ -227,6 +229,8 @@ void IdentifyDialog::onDone(const std::shared_ptr<capture::Identification>& id, 
     thread_ = nullptr;
   }
   setBusy(false);
+  // Another capture was opened meanwhile: this fit is of the old one.
+  if (of != capture_) cancelled = true;
   if (cancelled) {
     progress_->setValue(0);
     status_->setText("Cancelled: nothing was identified.");

@@ -70,8 +70,8 @@ class IdentifyDialog : public QDialog {
   void scenarioRequested(const QString& json, const QString& baseFile);
 
  private:
-  void onDone(const std::shared_ptr<capture::Identification>& id, const QString& error, bool cancelled,
-              double ms);
+  void onDone(const std::shared_ptr<const capture::LoadedCapture>& of,
+              const std::shared_ptr<capture::Identification>& id, const QString& error, bool cancelled, double ms);
   void showResult();
   void setBusy(bool on);
 

@@ -78,9 +78,10 @@ void MainWindow::buildCaptureActions(QMenu* file, QMenu* view, QMenu* tools) {
     status_->showError(msg);
     emit captureFailed(msg);
   });
-  connect(capture_, &CaptureSession::closed, this, [closeCap, ident]() {
+  connect(capture_, &CaptureSession::closed, this, [this, closeCap, ident]() {
     closeCap->setEnabled(false);
     ident->setEnabled(false);
+    if (identify_) identify_->setCapture(nullptr);
   });
   connect(capture_, &CaptureSession::overlayChanged, this, [this](const OverlayPtr& ov) {
     if (!capture_->shown()) return;
