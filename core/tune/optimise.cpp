@@ -82,6 +82,7 @@ struct StartRun {
     last = evaluator->evaluate(x, parallel, false, distribute);
     lastZ = z;
     HistoryRow r{index, last.values, last.objective, last.violations, last.feasible, firstStatus(last)};
+    if (opt->evaluated) opt->evaluated(r);
     rows.push_back(std::move(r));
     const int d = done->fetch_add(1) + 1;
     if (opt->progress) opt->progress(d, total);

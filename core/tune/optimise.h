@@ -38,6 +38,9 @@ struct TuneOptions {
   const std::atomic<bool>* cancel = nullptr;
   // Evaluations done so far of the budget; called from the optimiser threads.
   std::function<void(int done, int total)> progress;
+  // Every evaluation as it is made (the GUI's live objective-vs-evaluation plot);
+  // called from the optimiser threads, before `progress`.
+  std::function<void(const HistoryRow& row)> evaluated;
   int threads = 0;  // overrides spec.threads when > 0
   // Several processes (MPI, study/ranks.h): one start's evaluations spread their
   // scenarios over the ranks, several starts are shared out among them; every rank
