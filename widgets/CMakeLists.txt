@@ -9,6 +9,7 @@ if(CONTOURLAB_BUILD_VTK)
 endif()
 add_subdirectory(help)  # the user guide window, the docks' "?", About (release helper)
 add_subdirectory(report)
+add_subdirectory(tuning)  # the Tuning dock (contourlab_tuning_ui)
 
 add_library(contourlab_widgets STATIC
   runner/run_types.h runner/mailbox.h runner/mailbox.cpp
