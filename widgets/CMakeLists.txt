@@ -50,7 +50,7 @@ set_target_properties(contourlab_widgets PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(contourlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(contourlab_widgets
   PUBLIC contourlab_core Qt6::Widgets
-  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg contourlab_report)
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg contourlab_report contourlab_tuning_ui)
 target_compile_definitions(contourlab_widgets PRIVATE
   CONTOURLAB_VERSION="${PROJECT_VERSION}"
   CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 // contourlab: the desktop application (SPEC section 9).
 //   contourlab [SCENARIO.json or PATH FILE] [--screenshot FILE.png] [--view xy|polar|time|tracking|effort|learning|3d]
-//              [--dock path|machine|control|results|cutting] [--size WxH] [--magnify M]
+//              [--dock path|machine|control|results|cutting|tuning] [--size WxH] [--magnify M]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Save the window as PNG after the first result and exit.", "file");
   const QCommandLineOption view("view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".",
                                 "name");
-  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results or cutting.", "name");
+  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results, cutting or tuning.", "name");
   const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
   const QCommandLineOption magnify("magnify", "Contour-error magnification of the XY view, 1 ... 10000.", "M");
   cli.addOptions({shot, view, dock, size, magnify});
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     return usageError("unknown view '" + cli.value(view) + "' (use " +
                       cl::gui::CentralViews::viewNames().join(", ") + ")");
   if (cli.isSet(dock) && !w.raiseDock(cli.value(dock)))
-    return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control, results or cutting)");
+    return usageError("unknown dock '" + cli.value(dock) + "' (use path, machine, control, results, cutting or tuning)");
   if (cli.isSet(magnify)) w.views()->setMagnification(magnification);
 
   cl::gui::ScreenshotTaker* taker = nullptr;

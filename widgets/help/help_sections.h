@@ -9,7 +9,7 @@
 namespace cl::help {
 
 // The section of a dock by the dock's name (path, machine, control, results,
-// cutting); empty for an unknown dock.
+// cutting, tuning); empty for an unknown dock.
 QString dockSection(const QString& dockName);
 // Every section the program refers to.
 QStringList knownSections();

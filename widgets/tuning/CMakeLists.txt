@@ -9,7 +9,8 @@ add_library(contourlab_tuning_ui STATIC
   curve_plot.h curve_plot.cpp
   loop_page.h loop_page.cpp
   autotune_page.h autotune_page.cpp
-  variable_list.h variable_list.cpp optimise_page.h optimise_page.cpp)
+  variable_list.h variable_list.cpp optimise_page.h optimise_page.cpp
+  tuning_dock.h tuning_dock.cpp)
 set_target_properties(contourlab_tuning_ui PROPERTIES AUTOMOC ON)
 target_include_directories(contourlab_tuning_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(contourlab_tuning_ui

@@ -28,6 +28,7 @@
 #include "panels/results_panel.h"
 #include "plots/xy_plot.h"
 #include "runner/sim_runner.h"
+#include "tuning/tuning_dock.h"
 #include "window/central_views.h"
 #include "window/presets.h"
 #include "window/run_status.h"
@@ -161,11 +162,13 @@ void MainWindow::buildDocks() {
   controlPanel_ = new ControlPanel(doc_);
   resultsPanel_ = new ResultsPanel();
   cuttingPanel_ = new CuttingPanel(doc_);
+  tuningDock_ = new TuningDock(doc_);  // follows the document itself
   docks_[0] = makeDock(this, "Path", "dock-path", pathPanel_);
   docks_[1] = makeDock(this, "Machine", "dock-machine", machinePanel_);
   docks_[2] = makeDock(this, "Control", "dock-control", controlPanel_);
   docks_[3] = makeDock(this, "Results", "dock-results", resultsPanel_);
   docks_[4] = makeDock(this, "Cutting", "dock-cutting", cuttingPanel_);
+  docks_[5] = makeDock(this, "Tuning", "dock-tuning", tuningDock_);
   // Each dock's "?" opens the user guide at its section (widgets/help).
   for (QDockWidget* d : docks_) {
     const QString name = d->objectName().mid(5);  // "dock-path" -> "path"
@@ -176,6 +179,9 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(docks_[1], docks_[2]);
   tabifyDockWidget(docks_[2], docks_[4]);
   addDockWidget(Qt::RightDockWidgetArea, docks_[3]);
+  // Tuning shares the right-hand side with Results (a tab), so 1024 px stay uncrowded.
+  tabifyDockWidget(docks_[3], docks_[5]);
+  docks_[3]->raise();
   docks_[0]->raise();
   sizeDocks();
 }
@@ -197,6 +203,9 @@ void MainWindow::sizeDocks() {
   const int left = std::max(dockShare(width(), false), groupMinimum(docks_[0]));
   const int right = std::max(dockShare(width(), true), groupMinimum(docks_[3]));
   resizeDocks({docks_[0], docks_[3]}, {left, right}, Qt::Horizontal);
+  // A dock behind a tab keeps the size it had when it was last on top until it is
+  // raised; Tuning, behind Results, takes the group's width at once.
+  if (docks_[5]->x() < 0) docks_[5]->resize(right, docks_[5]->height());
   laidOutWidth_[0] = left;
   laidOutWidth_[1] = right;
 }
@@ -294,7 +303,7 @@ void MainWindow::train(int passes) {
 }
 
 bool MainWindow::raiseDock(const QString& name) {
-  const QStringList names = {"path", "machine", "control", "results", "cutting"};
+  const QStringList names = {"path", "machine", "control", "results", "cutting", "tuning"};
   const int i = names.indexOf(name.toLower());
   if (i < 0) return false;
   docks_[i]->show();

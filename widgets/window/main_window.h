@@ -32,6 +32,7 @@ class ResultsPanel;
 class RunStatus;
 class ScenarioDocument;
 class SimRunner;
+class TuningDock;
 
 struct WindowOptions {
   // A constructor, not aggregate initialisation: WindowOptions{false} stays valid
@@ -78,7 +79,7 @@ class MainWindow : public QMainWindow {
   // Runs `passes` passes of the current scenario (the Train button) and shows the
   // learning curve.
   void train(int passes);
-  // Raises a dock by name: path, machine, control, results, cutting.
+  // Raises a dock by name: path, machine, control, results, cutting, tuning.
   bool raiseDock(const QString& name);
   // View > Reset layout: the docks where they start, sized for the window.
   void resetLayout();
@@ -95,6 +96,7 @@ class MainWindow : public QMainWindow {
   ControlPanel* controlPanel() const { return controlPanel_; }
   ResultsPanel* resultsPanel() const { return resultsPanel_; }
   CuttingPanel* cuttingPanel() const { return cuttingPanel_; }
+  TuningDock* tuningDock() const { return tuningDock_; }
   RunStatus* runStatus() const { return status_; }
   DrawModel* drawModel() const { return draw_; }
   DrawTool* drawTool() const { return drawTool_; }
@@ -149,8 +151,9 @@ class MainWindow : public QMainWindow {
   ControlPanel* controlPanel_ = nullptr;
   ResultsPanel* resultsPanel_ = nullptr;
   CuttingPanel* cuttingPanel_ = nullptr;
+  TuningDock* tuningDock_ = nullptr;
   RunStatus* status_ = nullptr;
-  QDockWidget* docks_[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
+  QDockWidget* docks_[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
   QMenu* recentMenu_ = nullptr;
   CompareDialog* compare_ = nullptr;
   Autosave* autosave_ = nullptr;
