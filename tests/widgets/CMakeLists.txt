@@ -8,7 +8,7 @@ add_executable(test_widgets
   test_thinning.cpp test_ballbar.cpp test_slider_scale.cpp test_document.cpp
   test_runner.cpp test_panels.cpp test_draw.cpp test_export.cpp test_window.cpp
   test_cutting_panel.cpp test_report.cpp test_compare.cpp test_fields.cpp test_window_files.cpp
-  test_stress.cpp)
+  test_stress.cpp test_tuning_dock.cpp)
 target_link_libraries(test_widgets PRIVATE contourlab_widgets Qt6::Test Qt6::Svg GTest::gtest)
 target_compile_definitions(test_widgets PRIVATE CONTOURLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(test_widgets PROPERTIES AUTOMOC ON)
