@@ -86,7 +86,7 @@ TEST(HelpWindow, EachDockQuestionMarkOpensItsSection) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   const QList<QDockWidget*> docks = w.findChildren<QDockWidget*>();
-  ASSERT_EQ(docks.size(), 5);
+  ASSERT_EQ(docks.size(), 6);  // Path, Machine, Control, Cutting, Results, Tuning
   for (QDockWidget* d : docks) {
     const QString name = d->objectName().mid(5);
     auto* bar = qobject_cast<help::DockTitleBar*>(d->titleBarWidget());
