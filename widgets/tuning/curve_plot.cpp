@@ -28,7 +28,8 @@ CurvePlot::CurvePlot(const QString& title, Kind kind, const QString& xLabel, con
                      QWidget* parent)
     : PlotWidget(title, parent), kind_(kind) {
   styleAxes(xLabel, yLabel);
-  legendOnTop(legendColumns);
+  if (legendColumns > 0) legendOnTop(legendColumns);
+  else plot_->legend->setVisible(false);  // a plot under one that has the legend
   if (kind_ == Kind::LogX) {
     plot_->xAxis->setScaleType(QCPAxis::stLogarithmic);
     QSharedPointer<QCPAxisTickerLog> ticker(new QCPAxisTickerLog);

@@ -29,7 +29,8 @@ class CurvePlot : public PlotWidget {
   Q_OBJECT
  public:
   enum class Kind { Linear, LogX, Nyquist };
-  // `legendColumns`: entries per row of the legend above the plot (the dock is narrow).
+  // `legendColumns`: entries per row of the legend above the plot (the dock is
+  // narrow); 0: no legend.
   CurvePlot(const QString& title, Kind kind, const QString& xLabel, const QString& yLabel, int legendColumns = 3,
             QWidget* parent = nullptr);
 

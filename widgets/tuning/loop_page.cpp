@@ -1,7 +1,7 @@
 #include "tuning/loop_page.h"
 
 #include <QCheckBox>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QTabWidget>
@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <tuple>
 
 #include "panels/compact.h"
 #include "plots/palette.h"
@@ -106,27 +108,37 @@ LoopPage::LoopPage(QWidget* parent) : QWidget(parent) {
   message_->setVisible(false);
   lay->addWidget(message_);
 
-  auto* form = new QFormLayout;
-  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
-  const std::pair<const char*, const char*> rows[] = {
-      {"phase_margin", "Phase margin|180° + the phase of L where |L| = 1 (the smallest if several)"},
-      {"gain_margin", "Gain margin|How far |L| is below 1 where its phase is −180° (∞: it never gets there)"},
-      {"crossover", "Crossover|The gain crossover frequency, |L| = 1"},
-      {"bandwidth", "Bandwidth|The first frequency where |T| falls to −3 dB"},
-      {"kv", "K_v|The velocity gain lim (z − 1)/T · L(z); ∞ with an integrator in the loop"},
-      {"following_error", "Following error|Steady error f (1 − velocity_ff) / K_v on a ramp at the scenario's feed"},
-      {"stable", "Stable|Every closed-loop pole strictly inside the unit circle"}};
-  for (const auto& [key, text] : rows) {
-    const QStringList parts = QString(text).split('|');
-    auto* name = new QLabel(parts[0]);
+  // Two figures a row (short names, the tooltips say what they are), so the Bode
+  // pair below still fits a 700 px window.
+  auto* grid = new QGridLayout;
+  grid->setHorizontalSpacing(6);
+  grid->setVerticalSpacing(2);
+  const std::tuple<const char*, const char*, const char*> rows[] = {
+      {"phase_margin", "PM", "Phase margin: 180° + the phase of L where |L| = 1 (the smallest if several)"},
+      {"gain_margin", "GM", "Gain margin: how far |L| is below 1 where its phase is −180° (∞: it never gets there)"},
+      {"crossover", "f_c", "Gain crossover frequency, |L| = 1"},
+      {"bandwidth", "BW", "Bandwidth: the first frequency where |T| falls to −3 dB"},
+      {"kv", "K_v", "Velocity gain lim (z − 1)/T · L(z); ∞ with an integrator in the loop"},
+      {"stable", "stable", "Every closed-loop pole strictly inside the unit circle"},
+      {"following_error", "e_ss",
+       "Steady following error f (1 − velocity_ff) / K_v on a ramp at the scenario's feed"}};
+  int k = 0;
+  for (const auto& [key, shortName, tip] : rows) {
+    auto* name = new QLabel(shortName);
     auto* val = new QLabel("–");
     val->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    name->setToolTip(parts[1]);
-    val->setToolTip(parts[1]);
-    form->addRow(name, val);
+    name->setToolTip(tip);
+    val->setToolTip(tip);
+    const bool wide = std::string(key) == "following_error";
+    const int row = k / 2, col = wide ? 0 : 2 * (k % 2);
+    grid->addWidget(name, row, col);
+    grid->addWidget(val, row, col + 1, 1, wide ? 3 : 1);
     readouts_.emplace_back(key, val);
+    k += wide ? 2 : 1;
   }
-  lay->addLayout(form);
+  grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(3, 1);
+  lay->addLayout(grid);
 
   tabs_ = new QTabWidget;
   fitAxisTabs(tabs_);
@@ -134,7 +146,7 @@ LoopPage::LoopPage(QWidget* parent) : QWidget(parent) {
   auto* bl = new QVBoxLayout(bode);
   bl->setContentsMargins(0, 0, 0, 0);
   mag_ = new CurvePlot("Bode magnitude", CurvePlot::Kind::LogX, "frequency f [Hz]", "magnitude [dB]");
-  phase_ = new CurvePlot("Bode phase", CurvePlot::Kind::LogX, "frequency f [Hz]", "phase [deg]");
+  phase_ = new CurvePlot("Bode phase", CurvePlot::Kind::LogX, "frequency f [Hz]", "phase [deg]", 0);
   bl->addWidget(mag_, 1);
   bl->addWidget(phase_, 1);
   tabs_->addTab(bode, "Bode");

@@ -42,6 +42,16 @@ TuningDock::TuningDock(ScenarioDocument* doc, QWidget* parent) : QWidget(parent)
   pages_->setTabToolTip(2, "The optimiser on the contour error of the current scenario");
   lay->addWidget(pages_, 1);
 
+  // A tab widget is as tall as its tallest page (Optimise); the dock would then
+  // scroll even on the Loop page. Only the current page counts for the height.
+  auto fitHeight = [this](int current) {
+    for (int k = 0; k < pages_->count(); ++k)
+      pages_->widget(k)->setSizePolicy(QSizePolicy::Preferred, k == current ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+    pages_->updateGeometry();
+  };
+  connect(pages_, &QTabWidget::currentChanged, this, fitHeight);
+  fitHeight(0);
+
   connect(axis_, &QComboBox::currentIndexChanged, this, [this]() {
     loop_->request(doc_->scenario(), axis());
     autotune_->sync();

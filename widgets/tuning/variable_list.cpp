@@ -73,6 +73,7 @@ VariableList::VariableList(QWidget* parent) : QTableWidget(0, ColCount, parent) 
   // The key takes what is left and elides ("x derivative_fi…"; the tooltip has it whole).
   horizontalHeader()->setSectionResizeMode(ColKey, QHeaderView::Stretch);
   setTextElideMode(Qt::ElideRight);
+  setWordWrap(false);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   setMinimumSize(160, 120);
   setToolTip("Variables: the numeric keys of the axis controllers and the contour controller");
