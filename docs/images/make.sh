@@ -25,6 +25,7 @@ for size in 1024x700 1600x1000; do
   shot "window-$size-machine.png" "$scen/papers/seed001_table5_circle_ccc.json" $size --view time --dock machine
   shot "window-$size-control.png" "$scen/papers/seed001_table3_circle_estimators.json" $size --view time --dock control
   shot "window-$size-cutting.png" "$scen/papers/seed000_fig8_circle_cutting.json" $size --view tracking --dock cutting
+  shot "window-$size-tuning.png" "$scen/papers/seed001_table5_circle_ccc.json" $size --view tracking --dock tuning
 done
 shot window-1024x700-polar.png "$scen/papers/seed001_table5_circle_ccc.json" 1024x700 --view polar --dock results
 du -ch "$here"/*.png | tail -1
