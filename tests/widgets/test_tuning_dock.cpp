@@ -12,6 +12,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSlider>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -22,6 +23,10 @@
 #include "document/scenario_document.h"
 #include "frequency/loop.h"
 #include "io/scenario_io.h"
+#include "panels/control_panel.h"
+#include "panels/model_picker.h"
+#include "panels/param_form.h"
+#include "panels/slider_spin.h"
 #include "plots/series_plot.h"
 #include "tuning/autotune_page.h"
 #include "tuning/curve_plot.h"
@@ -123,7 +128,19 @@ TEST(TuningDock, MarginsFollowTheDocumentAndTheAxisSelector) {
   s.w.document()->undoStack()->undo();
   ASSERT_TRUE(test::waitUntil([&] { return s.loop()->upToDate(); }));
   EXPECT_EQ(s.loop()->readoutText("phase_margin"), pm0);
+  // A drag of the Control dock's kp slider: the readout follows every step of it.
+  auto* kp = qobject_cast<SliderSpin*>(s.w.controlPanel()->axisPicker(0)->form()->editor("kp"));
+  ASSERT_NE(kp, nullptr);
+  QSlider* slider = kp->slider();
+  for (int step = 1; step <= 3; ++step) {
+    slider->setValue(slider->value() + 40);
+    ASSERT_TRUE(test::waitUntil([&] { return s.loop()->upToDate(); }));
+    const double now = controller(s.w, 0, "kp");
+    EXPECT_GT(now, 5.0);
+    EXPECT_EQ(s.loop()->readoutText("kv"), formatReadout(now * 10.0) + " 1/s") << "step " << step;
+  }
   // The y axis: K_v 57.5 (kp 5 x 11.5 1/s).
+  s.w.document()->undoStack()->undo();  // the drag: one merged step
   s.dock()->setAxis(1);
   ASSERT_TRUE(test::waitUntil([&] { return s.loop()->upToDate(); }));
   EXPECT_EQ(s.loop()->shown()->axisName, "y");
@@ -235,8 +252,15 @@ TEST(TuningDock, OptimiserVariablesArePreTickedFromTheSelectedAxis) {
   EXPECT_DOUBLE_EQ(spec->variables[0].min, 0.5);
   EXPECT_DOUBLE_EQ(spec->variables[0].max, 50.0);
   EXPECT_TRUE(spec->variables[0].log);
+  // With a contour controller (seed 001 Table 5: CCC gain 20) its tunable gains come ticked too.
+  ASSERT_TRUE(s.w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/papers/seed001_table5_circle_ccc.json"))));
+  s.dock()->setAxis(0);
+  EXPECT_EQ(op->variables()->tickedKeys(), (std::vector<std::string>{"axes.x.controller.kp", "axes.x.controller.kd",
+                                                                      "contour.controller.gain", "contour.controller.kp"}));
+  ASSERT_TRUE(op->buildSpec(&err)) << err.toStdString();
+  EXPECT_DOUBLE_EQ(op->buildSpec(&err)->variables[2].max, 200.0);  // gain 20 x 10
   // Bad bounds are refused with a reason, nothing runs.
-  op->variables()->setBounds("axes.y.controller.kp", 5, 1, false);
+  op->variables()->setBounds("axes.x.controller.kp", 5, 1, false);
   EXPECT_FALSE(op->buildSpec(&err));
   EXPECT_TRUE(err.contains("max must be greater than min")) << err.toStdString();
 }
