@@ -4,14 +4,19 @@
 // stops the optimiser at once and leaves the document alone.
 #include <gtest/gtest.h>
 
+#include <QAbstractButton>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -342,4 +347,27 @@ TEST(TuningDock, At1024x700NothingInTheDockIsCutAndThePlotsKeepTheirRoom) {
     EXPECT_LE(area->widget()->width(), area->viewport()->width()) << "page " << page;
   }
   EXPECT_GE(s.w.views()->width(), 480);
+}
+
+TEST(TuningDock, EveryInputSaysWhatItDoes) {
+  Shown s;
+  for (int page = 0; page < s.dock()->pages()->count(); ++page) {
+    s.dock()->pages()->setCurrentIndex(page);
+    QTest::qWait(20);
+    int inputs = 0;
+    for (QWidget* c : s.dock()->findChildren<QWidget*>()) {
+      const bool input = qobject_cast<QAbstractSpinBox*>(c) || qobject_cast<QComboBox*>(c) ||
+                         qobject_cast<QLineEdit*>(c) || qobject_cast<QAbstractButton*>(c) ||
+                         qobject_cast<QAbstractSlider*>(c) || qobject_cast<QTableWidget*>(c);
+      if (!input || !c->isVisibleTo(s.dock()) || qobject_cast<QScrollBar*>(c)) continue;
+      // The parts of a compound editor (a spin box's line edit, a combo's list).
+      QWidget* p = c->parentWidget();
+      if (qobject_cast<QAbstractSpinBox*>(p) || qobject_cast<QComboBox*>(p)) continue;
+      ++inputs;
+      QString what = c->metaObject()->className();
+      if (auto* b = qobject_cast<QAbstractButton*>(c)) what += " \"" + b->text() + "\"";
+      EXPECT_FALSE(c->toolTip().isEmpty()) << "page " << page << ": " << what.toStdString();
+    }
+    EXPECT_GE(inputs, 3) << "page " << page;
+  }
 }
