@@ -110,6 +110,13 @@ void AutotunePage::sync() {
   showResult();
 }
 
+void AutotunePage::documentReset() {
+  ++documents_;
+  if (result_ || busy_) status_->setText("Another scenario was loaded: press Autotune again.");
+  result_.reset();
+  showResult();
+}
+
 void AutotunePage::runAutotune() {
   if (busy_) return;
   const int axis = axis_();
@@ -124,9 +131,11 @@ void AutotunePage::runAutotune() {
   apply_->setEnabled(false);
   status_->setText("Autotune of axis " + QString::fromStdString(name) + " running…");
   busy_ = true;
-  watcher_.setFuture(QtConcurrent::run([s, axis, name, set]() {
+  const int document = documents_;
+  watcher_.setFuture(QtConcurrent::run([s, axis, name, set, document]() {
     AutotuneOutcome o;
     o.axis = axis;
+    o.document = document;
     try {
       o.result = freq::relayAutotune(s, name, set, SourceLoc{"axes." + name, 0, 0});
     } catch (const InputError& e) {
@@ -142,7 +151,9 @@ void AutotunePage::done() {
   const AutotuneOutcome o = watcher_.result();
   busy_ = false;
   run_->setEnabled(true);
-  if (!o.error.isEmpty()) {
+  if (o.document != documents_) {
+    // Its scenario was replaced while it ran (documentReset said so).
+  } else if (!o.error.isEmpty()) {
     result_.reset();
     status_->setText("Autotune failed: " + o.error);
   } else {

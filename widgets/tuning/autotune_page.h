@@ -25,6 +25,7 @@ class ScenarioDocument;
 
 struct AutotuneOutcome {
   int axis = 0;
+  int document = 0;
   std::optional<freq::RelayResult> result;
   QString error;
 };
@@ -38,6 +39,9 @@ class AutotunePage : public QWidget {
 
   // The document or axis changed: a result of another axis is no longer offered.
   void sync();
+  // Another scenario was loaded: a result of the old one is not offered for Apply
+  // (a run still going is dropped when it ends).
+  void documentReset();
   // From Run until its result is handled on the GUI thread.
   bool running() const { return busy_; }
   const std::optional<freq::RelayResult>& result() const { return result_; }
@@ -68,6 +72,7 @@ class AutotunePage : public QWidget {
   bool busy_ = false;
   std::optional<freq::RelayResult> result_;
   int resultAxis_ = -1;
+  int documents_ = 0;  // documentReset() calls, so a run can tell it outlived its scenario
   QComboBox* rule_ = nullptr;
   QDoubleSpinBox* relay_ = nullptr;
   QDoubleSpinBox* hyst_ = nullptr;

@@ -150,6 +150,14 @@ void OptimisePage::sync() {
   if (vars_->sync(doc_->scenario())) vars_->preTick(doc_->scenario(), axis_());
 }
 
+void OptimisePage::documentReset() {
+  if (busy_) cancel();
+  if (outcome_ && outcome_->result) status_->setText("Another scenario was loaded: Run again.");
+  outcome_.reset();
+  table_->setRowCount(0);
+  apply_->setEnabled(false);
+}
+
 void OptimisePage::axisChanged() { vars_->preTick(doc_->scenario(), axis_()); }
 
 std::shared_ptr<tune::TuneSpec> OptimisePage::buildSpec(QString* error) const {

@@ -53,6 +53,9 @@ class OptimisePage : public QWidget {
   // The document changed: the list of keys follows its controllers; bounds the
   // user did not edit follow the current values.
   void sync();
+  // Another scenario was loaded: a run of the old one is cancelled and its result
+  // is no longer offered for Apply.
+  void documentReset();
   // The selected axis changed: its gains are pre-ticked.
   void axisChanged();
 

@@ -58,6 +58,10 @@ TuningDock::TuningDock(ScenarioDocument* doc, QWidget* parent) : QWidget(parent)
     optimise_->axisChanged();
   });
   connect(doc_, &ScenarioDocument::changed, this, &TuningDock::sync);
+  connect(doc_, &ScenarioDocument::documentReset, this, [this]() {
+    autotune_->documentReset();
+    optimise_->documentReset();
+  });
   sync();
 }
 
