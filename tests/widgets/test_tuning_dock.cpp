@@ -108,6 +108,10 @@ TEST(TuningDock, IsTabbedWithResultsAndShowsTheCoresMarginsOfTheDefaultMachine) 
   for (const Curve& c : s.loop()->nyquistPlot()->curves())
     minusOne = minusOne || (c.marker && c.x == std::vector<double>{-1.0} && c.y == std::vector<double>{0.0});
   EXPECT_TRUE(minusOne);
+  // Nyquist on equal scales, so the unit circle is a circle.
+  s.loop()->plots()->setCurrentWidget(s.loop()->nyquistPlot());
+  s.loop()->nyquistPlot()->replotNow();
+  EXPECT_NEAR(s.loop()->nyquistPlot()->pixelsPerUnitX() / s.loop()->nyquistPlot()->pixelsPerUnitY(), 1.0, 1e-6);
   // The magnitude at the shown crossover is 0 dB (to the grid's resolution).
   const LoopData& d = *s.loop()->shown();
   std::size_t k = 0;
@@ -239,6 +243,9 @@ TEST(TuningDock, AutotuneApplyIsOneUndoStepAndUndoRestoresTheGains) {
   EXPECT_EQ(controller(s.w, 0, "kp"), 5.0);
   EXPECT_EQ(controller(s.w, 0, "ki"), 0.0);
   EXPECT_EQ(controller(s.w, 0, "kd"), 0.1);
+  ASSERT_TRUE(s.w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/seed001_table2_pid.json"))));
+  EXPECT_FALSE(at->result());
+  EXPECT_FALSE(at->applyButton()->isEnabled());
 }
 
 TEST(TuningDock, OptimiserVariablesArePreTickedFromTheSelectedAxis) {
@@ -328,6 +335,10 @@ TEST(TuningDock, OptimiserImprovesTheContourErrorAndApplyIsOneUndoStep) {
   EXPECT_EQ(controller(s.w, 0, "kd"), 0.1);
   EXPECT_TRUE(s.w.document()->undoStack()->redoText().startsWith("Optimiser: x kp 5 → "))
       << s.w.document()->undoStack()->redoText().toStdString();
+  // Another scenario loaded: the old result is no longer offered.
+  ASSERT_TRUE(s.w.openScenario(QString::fromStdString(test::sourceFile("resources/scenarios/seed001_table2_pid.json"))));
+  EXPECT_FALSE(op->applyButton()->isEnabled());
+  EXPECT_FALSE(op->outcome());
 }
 
 TEST(TuningDock, At1024x700NothingInTheDockIsCutAndThePlotsKeepTheirRoom) {
