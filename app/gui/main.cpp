@@ -4,6 +4,8 @@
 //              [--capture CAPTURE.json|trace.csv|...]
 // Wiring only: the window, the panels and the engine live in widgets/ and core/.
 #include <QApplication>
+#include <QByteArray>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -25,33 +27,66 @@ int usageError(const QString& msg) {
   return 2;
 }
 
+// The command line, described once for both parsers below.
+struct Options {
+  QCommandLineOption shot{"screenshot", "Save the window as PNG after the first result and exit.", "file"};
+  QCommandLineOption view{"view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".", "name"};
+  QCommandLineOption dock{"dock", "Dock to raise: path, machine, control, results, cutting or tuning.", "name"};
+  QCommandLineOption size{"size", "Window size for the screenshot, e.g. 1600x1000.", "WxH"};
+  QCommandLineOption magnify{"magnify", "Contour-error magnification of the XY view, 1 ... 10000.", "M"};
+  QCommandLineOption capture{
+      "capture", "Show a machine recording (capture JSON or a raw recording) like a run, over FILE's simulation.",
+      "file"};
+
+  void describe(QCommandLineParser& cli) const {
+    cli.setApplicationDescription(
+        "ContourLab: CNC contouring-control lab.\n"
+        "FILE is a scenario (.json) or a path file (G-code .ngc, .dxf, .csv) that becomes the path of the last\n"
+        "session's scenario. More: man contourlab, and Help > User guide in the window.");
+    cli.addHelpOption();
+    cli.addVersionOption();
+    cli.addPositionalArgument("file", "Scenario file to open (JSON, as contourlab-cli reads it), or a path file.");
+    cli.addOptions({shot, view, dock, size, magnify, capture});
+  }
+};
+
+// --help and --version need no display: answered by a QCoreApplication, before a
+// QApplication would abort for want of a platform (no X server, no Wayland).
+void answerHelpWithoutDisplay(int argc, char** argv, const Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--") return;
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-?" || a == "-v" || a == "--version") {
+      QCoreApplication core(argc, argv);
+      core.setApplicationName("ContourLab");  // as setupApplication names the window's
+      core.setApplicationVersion(CONTOURLAB_VERSION_FULL);
+      QCommandLineParser cli;
+      o.describe(cli);
+      cli.process(core);  // prints and exits
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   cl::util::keepFreedMemoryForReuse();  // live tuning re-runs with same-sized buffers
+  const Options o;
+  answerHelpWithoutDisplay(argc, argv, o);
   cl::gui::prepareApplication();
   QApplication app(argc, argv);
   cl::gui::setupApplication(app);
   app.setApplicationVersion(CONTOURLAB_VERSION_FULL);  // --version and Help > About: CMake + git describe
 
   QCommandLineParser cli;
-  cli.setApplicationDescription(
-      "ContourLab: CNC contouring-control lab.\n"
-      "FILE is a scenario (.json) or a path file (G-code .ngc, .dxf, .csv) that becomes the path of the last\n"
-      "session's scenario. More: man contourlab, and Help > User guide in the window.");
-  cli.addHelpOption();
-  cli.addVersionOption();
-  cli.addPositionalArgument("file", "Scenario file to open (JSON, as contourlab-cli reads it), or a path file.");
-  const QCommandLineOption shot("screenshot", "Save the window as PNG after the first result and exit.", "file");
-  const QCommandLineOption view("view", "Central view: " + cl::gui::CentralViews::viewNames().join(", ") + ".",
-                                "name");
-  const QCommandLineOption dock("dock", "Dock to raise: path, machine, control, results, cutting or tuning.", "name");
-  const QCommandLineOption size("size", "Window size for the screenshot, e.g. 1600x1000.", "WxH");
-  const QCommandLineOption magnify("magnify", "Contour-error magnification of the XY view, 1 ... 10000.", "M");
-  const QCommandLineOption captureOpt(
-      "capture", "Show a machine recording (capture JSON or a raw recording) like a run, over FILE's simulation.",
-      "file");
-  cli.addOptions({shot, view, dock, size, magnify, captureOpt});
+  o.describe(cli);
+  const QCommandLineOption& shot = o.shot;
+  const QCommandLineOption& view = o.view;
+  const QCommandLineOption& dock = o.dock;
+  const QCommandLineOption& size = o.size;
+  const QCommandLineOption& magnify = o.magnify;
+  const QCommandLineOption& captureOpt = o.capture;
   cli.process(app);
 
   const QStringList args = cli.positionalArguments();

@@ -22,6 +22,16 @@ if(CONTOURLAB_BUILD_GUI)
   add_test(NAME release.version.gui COMMAND contourlab --version)
   set_tests_properties(release.version.gui PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     PASS_REGULAR_EXPRESSION "(^|\n)ContourLab ${version_re}( \\(git [^)]+\\))?\n$")
+  # --help and --version answer without a display (no X server reachable, xcb
+  # chosen explicitly): before they aborted in QApplication (issue 16).
+  add_test(NAME release.help.gui_without_display COMMAND contourlab --help)
+  set_tests_properties(release.help.gui_without_display PROPERTIES LABELS widgets
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;DISPLAY=:4095;WAYLAND_DISPLAY="
+    PASS_REGULAR_EXPRESSION "--screenshot <file>.*--capture <file>")
+  add_test(NAME release.version.gui_without_display COMMAND contourlab --version)
+  set_tests_properties(release.version.gui_without_display PROPERTIES LABELS widgets
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;DISPLAY=:4095;WAYLAND_DISPLAY="
+    PASS_REGULAR_EXPRESSION "(^|\n)ContourLab ${version_re}( \\(git [^)]+\\))?\n$")
   add_test(NAME release.man.gui COMMAND ${CMAKE_COMMAND} -DPAGE=${gen}/man/contourlab.1
            -DPROGRAM=$<TARGET_FILE:contourlab> -DKIND=gui -P ${CMAKE_CURRENT_SOURCE_DIR}/check_man.cmake)
   set_tests_properties(release.man.gui PROPERTIES LABELS widgets)
