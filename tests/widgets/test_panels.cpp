@@ -23,6 +23,7 @@
 #include "panels/control_panel.h"
 #include "panels/cutting_panel.h"
 #include "panels/machine_panel.h"
+#include "gcode/path_import.h"
 #include "panels/path_panel.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
@@ -205,4 +206,22 @@ TEST(Panels, EveryInputOfTheDocksHasATooltip) {
       EXPECT_TRUE(missing.isEmpty()) << file << ", " << name << " dock: " << missing.join("; ").toStdString();
     }
   }
+}
+
+TEST(Panels, PathFileDialogsAndDropsUseTheImporterTable) {
+  // One table of path formats (core/gcode/path_import.h) for the CLI, the file
+  // dialogs and drag-and-drop (issue 11): every extension it lists is offered by the
+  // dialog's filter and recognised for a drop, in any case.
+  const QString filter = pathFileFilter();
+  for (const io::PathFormat& f : io::pathFormats())
+    for (std::string_view e : f.extensions) {
+      const QString ext = QString::fromUtf8(e);
+      EXPECT_TRUE(filter.contains("*." + ext + " ") || filter.contains("*." + ext + ")")) << e;
+      EXPECT_EQ(pathTypeForFile("/tmp/a." + ext), QString::fromUtf8(f.type)) << e;
+      EXPECT_EQ(pathTypeForFile("/tmp/A." + ext.toUpper()), QString::fromUtf8(f.type)) << e;
+      EXPECT_TRUE(pathExtensionsText().contains("." + ext)) << e;
+    }
+  EXPECT_TRUE(pathTypeForFile("/tmp/a.json").isEmpty());
+  EXPECT_TRUE(pathFileFilter("gcode").startsWith("G-code (*.ngc"));
+  EXPECT_FALSE(pathFileFilter("gcode").contains("*.dxf"));
 }

@@ -22,17 +22,27 @@
 #include "panels/compact.h"
 #include "panels/model_picker.h"
 #include "panels/param_form.h"
+#include "gcode/path_import.h"
 #include "util/number_format.h"
 #include "sim/scenario.h"
 
 namespace cl::gui {
 
 QString pathTypeForFile(const QString& file) {
-  const QString ext = QFileInfo(file).suffix().toLower();
-  if (ext == "ngc" || ext == "nc" || ext == "gcode" || ext == "tap" || ext == "cnc") return "gcode";
-  if (ext == "dxf") return "dxf";
-  if (ext == "csv" || ext == "txt") return "csv";
-  return QString();
+  // The importer table (core/gcode/path_import.h) decides, as in the CLI.
+  return QString::fromUtf8(io::pathTypeForFile(file.toStdString()));
+}
+
+QString pathFileFilter(const QString& type) { return QString::fromStdString(io::pathFileFilter(type.toStdString())); }
+
+QString pathExtensionsText() {
+  QStringList parts;
+  for (const io::PathFormat& f : io::pathFormats()) {
+    QStringList ext;
+    for (std::string_view e : f.extensions) ext << "." + QString::fromUtf8(e);
+    parts << QString::fromUtf8(f.label) + " (" + ext.join(", ") + ")";
+  }
+  return parts.join(", ");
 }
 
 PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWidget* parent)
@@ -49,7 +59,7 @@ PathPanel::PathPanel(ScenarioDocument* doc, DrawModel* draw, DrawTool* tool, QWi
                             "or a path from a file");
   pl->addWidget(picker_);
   auto* load = new QPushButton("Load G-code / DXF / CSV…", pathBox);
-  load->setToolTip("Use a path from a file: G-code (.ngc, .nc, .gcode), DXF drawing or CSV point list");
+  load->setToolTip("Use a path from a file: " + pathExtensionsText());
   pl->addWidget(load);
   lay->addWidget(pathBox);
 
@@ -145,7 +155,7 @@ void PathPanel::sync() {
 bool PathPanel::usePathFile(const QString& file, QString* error) {
   const QString type = pathTypeForFile(file);
   if (type.isEmpty()) {
-    if (error) *error = "not a path file (use .ngc/.nc/.gcode, .dxf or .csv): " + file;
+    if (error) *error = "not a path file (" + pathExtensionsText() + "): " + file;
     return false;
   }
   // Relative to the scenario's folder when it is inside it, so saved scenarios move with their files.
@@ -161,11 +171,9 @@ bool PathPanel::usePathFile(const QString& file, QString* error) {
 }
 
 void PathPanel::chooseFile(const QString& type) {
-  QString filter = "Path files (*.ngc *.nc *.gcode *.tap *.dxf *.csv);;G-code (*.ngc *.nc *.gcode *.tap);;"
-                   "DXF (*.dxf);;CSV points (*.csv);;All files (*)";
-  if (type == "gcode") filter = "G-code (*.ngc *.nc *.gcode *.tap);;All files (*)";
-  if (type == "dxf") filter = "DXF (*.dxf);;All files (*)";
-  if (type == "csv") filter = "CSV points (*.csv *.txt);;All files (*)";
+  // One format when the path type asks for it, else all of them.
+  const bool known = !pathFileFilter(type).startsWith("All files");
+  const QString filter = pathFileFilter(known ? type : QString());
   const QString f = QFileDialog::getOpenFileName(this, "Path from a file",
                                                  QString::fromStdString(doc_->scenario().baseDir), filter);
   if (f.isEmpty()) return;

@@ -46,7 +46,12 @@ class PathPanel : public QWidget {
   QLabel* drawHelp_ = nullptr;
 };
 
-// "gcode", "dxf" or "csv" for a path file name; empty if none fits.
+// "gcode", "dxf" or "csv" for a path file name; empty if none fits. These three
+// come from the importer table (io::pathFormats), as the CLI's do.
 QString pathTypeForFile(const QString& file);
+// A file-dialog filter of one path type's formats, or of all when `type` is empty.
+QString pathFileFilter(const QString& type = QString());
+// "G-code (.ngc, .nc, ...), DXF drawing (.dxf), CSV points (.csv, .txt)".
+QString pathExtensionsText();
 
 }  // namespace cl::gui

@@ -310,9 +310,12 @@ QString MainWindow::suggestedName(const QString& ext) const {
 }
 
 void MainWindow::actOpen() {
+  // The path formats from the importer table: "Path files (...);;G-code (...);;...".
+  const QString paths = pathFileFilter();
+  const QString allPaths = paths.section(";;", 0, 0).section('(', 1).chopped(1);
   const QString f = QFileDialog::getOpenFileName(
       this, "Open", QFileInfo(doc_->fileName()).absolutePath(),
-      "Scenarios and paths (*.json *.ngc *.nc *.gcode *.tap *.dxf *.csv);;Scenarios (*.json);;All files (*)");
+      "Scenarios and paths (*.json " + allPaths + ");;Scenarios (*.json);;" + paths);
   if (!f.isEmpty()) openAnyFile(f);  // a scenario asks about unsaved work first
 }
 
