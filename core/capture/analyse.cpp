@@ -39,9 +39,18 @@ std::unique_ptr<geo::Curve> commandedPath(const CaptureData& d, bool spline) {
   }
   if (pts.size() < 2)
     throw InputError(SourceLoc{d.file, d.line.front(), 1}, "the commanded positions never move: no path to compare with");
-  if (!spline) return geo::makePolyline(pts);
-  gcode::Spline s = gcode::interpolateSpline(pts);
-  return geo::makeBSpline(s.degree, s.points, s.knots);
+  // Recorded numbers can be wild (a glitch of 1e93 mm is finite): the interpolating
+  // spline through them can overflow. That is the recording's fault, said at it.
+  try {
+    if (!spline) return geo::makePolyline(pts);
+    gcode::Spline s = gcode::interpolateSpline(pts);
+    return geo::makeBSpline(s.degree, s.points, s.knots);
+  } catch (const geo::GeometryError& e) {
+    throw InputError(SourceLoc{d.file, d.line.front(), 1},
+                     std::string("no ") + (spline ? "interpolating spline" : "polyline") +
+                         " through the commanded positions: " + e.what() +
+                         (spline ? " (a wild sample? the polyline reading needs no interpolation)" : ""));
+  }
 }
 
 Analysis analyseCapture(const LoadedCapture& c, const AnalyseOptions& opt) {

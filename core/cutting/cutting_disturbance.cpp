@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 #include <functional>
 #include <numbers>
 
@@ -86,8 +87,10 @@ CuttingDisturbance::CuttingDisturbance(const Source& src, const std::string& bas
   if (model) {
     std::filesystem::path p(v.text("model"));
     if (p.is_relative() && !baseDir.empty()) p = std::filesystem::path(baseDir) / p;
-    if (!std::filesystem::is_regular_file(p))
-      src.fail("model", "model file '" + v.text("model") + "' not found (looked for " + p.string() + ")");
+    std::error_code ec;  // a name the system refuses is a located error too, not an escape
+    if (!std::filesystem::is_regular_file(p, ec))
+      src.fail("model", "model file '" + v.text("model") + "' " + (ec ? "cannot be opened: " + ec.message() : "not found") +
+                            " (looked for " + p.string() + ")");
     model_ = cutting::loadModel(p.string());  // errors are located in the model file
   } else if (kt && kr) {
     fixed_ = Coefficients{v.get("kt_n_per_mm2"), v.get("kr")};

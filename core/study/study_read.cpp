@@ -1,6 +1,7 @@
 // STUDY.json -> StudySpec, every value checked (with its place in the file) before
 // anything runs. docs/studies.md describes the format.
 #include <filesystem>
+#include <system_error>
 #include <set>
 
 #include "control/contour_controller.h"
@@ -312,7 +313,11 @@ StudySpec readStudy(const JsonDoc& doc) {
 
   JsonNode baseNode = root.at("base");
   const std::string baseFile = resolve(baseDir, baseNode.string());
-  if (!std::filesystem::exists(baseFile)) baseNode.fail("base scenario '" + baseFile + "' does not exist");
+  // The error_code form: a name the system refuses (too long, bad characters) is the
+  // study's error, not a filesystem_error escaping as "internal error".
+  std::error_code ec;
+  if (!std::filesystem::exists(baseFile, ec))
+    baseNode.fail("base scenario '" + baseFile + "' " + (ec ? "cannot be opened: " + ec.message() : "does not exist"));
   spec.base = io::readScenarioFile(baseFile);
 
   if (root.has("compare_estimators")) {
