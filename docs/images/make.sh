@@ -28,6 +28,8 @@ for size in 1024x700 1600x1000; do
   shot "window-$size-tuning.png" "$scen/papers/seed001_table5_circle_ccc.json" $size --view tracking --dock tuning
 done
 shot window-1024x700-polar.png "$scen/papers/seed001_table5_circle_ccc.json" 1024x700 --view polar --dock results
+# The user guide's "Ballbar": the two-direction test with its ranked diagnosis.
+shot window-1600x1000-ballbar.png "$scen/ballbar/combined.json" 1600x1000 --view polar --dock results
 # docs/gui.md "Captures": a recording with the seed 001 scenario's simulation over it.
 shot capture_overlay.png "$scen/seed001_table2_pid.json" 1600x1000 --view time --dock machine --capture "$root/resources/captures/circle_capture.json"
 du -ch "$here"/*.png | tail -1
