@@ -34,9 +34,9 @@ namespace {
 // 10). A folder holding only these may be replaced by a new run; anything else in it
 // is the user's, and we refuse rather than delete it.
 bool isResultFileName(const std::string& name) {
-  static const std::array<const char*, 14> kNames = {
+  static const std::array<const char*, 15> kNames = {
       "metrics.json", "trace.csv",   "study.csv",   "study.md",   "identified.json",
-      "fit.json",     "frequency.json", "bode.csv", "tuned.json", "result.json",
+      "fit.json",     "frequency.json", "bode.csv", "measured.csv", "tuned.json", "result.json",
       "history.csv",  "autotune.json", "ballbar.json", "ballbar.pdf"};
   return std::any_of(kNames.begin(), kNames.end(), [&](const char* n) { return name == n; });
 }
