@@ -1,5 +1,7 @@
 #include "frequency/measure.h"
 
+#include <algorithm>
+
 #include <unsupported/Eigen/FFT>
 
 #include <cmath>
@@ -68,6 +70,39 @@ Response estimateTransfer(const std::vector<double>& x, const std::vector<double
     r.coherence[k] = d > 0 ? std::norm(c.sxy[k]) / d : 0.0;
   }
   return r;
+}
+
+RecordedResponse estimateRecorded(const std::vector<double>& r, const std::vector<double>& y,
+                                  const std::vector<double>* u, double T, const WelchOptions& opt) {
+  // Detrended by the mean of each signal: a recording sits at some position, and the
+  // DC bin is not used.
+  auto centred = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(std::max<std::size_t>(v.size(), 1));
+    std::vector<double> c(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) c[i] = v[i] - m;
+    return c;
+  };
+  const std::vector<double> rc = centred(r);
+  const CrossSpectrum cy = crossSpectrum(rc, centred(y), T, opt);
+  RecordedResponse out;
+  out.fHz = cy.fHz;
+  const std::size_t m = out.fHz.size();
+  out.T.resize(m);
+  out.coherence.resize(m);
+  out.power = cy.sxx;
+  for (std::size_t k = 0; k < m; ++k) {
+    out.T[k] = cy.sxx[k] > 0 ? cy.sxy[k] / cy.sxx[k] : cplx(0.0);
+    const double d = cy.sxx[k] * cy.syy[k];
+    out.coherence[k] = d > 0 ? std::norm(cy.sxy[k]) / d : 0.0;
+  }
+  if (u) {
+    const CrossSpectrum cu = crossSpectrum(rc, centred(*u), T, opt);
+    out.G.resize(m);
+    for (std::size_t k = 0; k < m; ++k) out.G[k] = std::abs(cu.sxy[k]) > 0 ? cy.sxy[k] / cu.sxy[k] : cplx(0.0);
+  }
+  return out;
 }
 
 LoopResponse estimateLoop(const std::vector<double>& w, const std::vector<double>& uc, const std::vector<double>& u,

@@ -57,6 +57,20 @@ struct Response {
 Response estimateTransfer(const std::vector<double>& x, const std::vector<double>& y, double T,
                           const WelchOptions& opt);
 
+// A recording excited through its commanded position r (a capture of a chirp or PRBS
+// on the setpoint, as a machine's own measurement function makes it): the closed loop
+// T = S_ry / S_rr (commanded -> actual) and, when the drive input u was recorded, the
+// plant by the indirect method G = S_ry / S_ru, unbiased by noise fed back through the
+// controller since both spectra are taken against r. Coherence of r -> y.
+struct RecordedResponse {
+  std::vector<double> fHz;
+  std::vector<std::complex<double>> T, G;  // G empty without u
+  std::vector<double> coherence;
+  std::vector<double> power;  // of r
+};
+RecordedResponse estimateRecorded(const std::vector<double>& r, const std::vector<double>& y,
+                                  const std::vector<double>* u, double T, const WelchOptions& opt);
+
 // The loop from an excitation at the plant input: L, S and T as above.
 struct LoopResponse {
   std::vector<double> fHz;

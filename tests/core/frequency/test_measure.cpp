@@ -152,3 +152,40 @@ TEST(MeasuredResponse, EstimatorRecoversAKnownFilterFromNoise) {
     EXPECT_GT(r.coherence[k], 0.98);
   }
 }
+
+TEST(MeasuredResponse, RecordedSetpointExcitationGivesTheClosedLoopAndThePlant) {
+  // A capture whose commanded position carries a PRBS (a machine's own measurement):
+  // an integrating plant y_k = y_{k-1} + b u_{k-1} under u = k (r - y) with k b = 1 - a
+  // closes to y_k = a y_{k-1} + (1 - a) r_{k-1}. With a periodic excitation, whole
+  // periods and a rectangular window the estimates are exact at every bin:
+  // T(z) = (1 - a) z^-1 / (1 - a z^-1) and, from the same recording by the indirect
+  // method, G(z) = b z^-1 / (1 - z^-1). The recording sits at 120 mm (detrended).
+  const double T = 1e-3, a = 0.9, b = 0.05, k = (1 - a) / b;
+  const std::vector<double> w = freq::prbsExcitation(9, 5, 0.2);
+  const std::size_t n = w.size(), period = 511;
+  std::vector<double> r(n), y(n), u(n);
+  double yk = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    r[i] = 120.0 + w[i];
+    y[i] = 120.0 + yk;
+    u[i] = k * (w[i] - yk);
+    yk = yk + b * u[i];  // the next sample
+  }
+  freq::WelchOptions opt;
+  opt.segment = period;
+  opt.skip = period;
+  const freq::RecordedResponse m = freq::estimateRecorded(r, y, &u, T, opt);
+  ASSERT_EQ(m.G.size(), m.fHz.size());
+  double worstT = 0, worstG = 0;
+  for (std::size_t i = 0; i < m.fHz.size(); ++i) {
+    const std::complex<double> z = std::polar(1.0, 2 * std::numbers::pi * m.fHz[i] * T), zi = 1.0 / z;
+    const std::complex<double> Te = (1 - a) * zi / (1.0 - a * zi), Ge = b * zi / (1.0 - zi);
+    worstT = std::max(worstT, std::abs(m.T[i] / Te - 1.0));
+    worstG = std::max(worstG, std::abs(m.G[i] / Ge - 1.0));
+    EXPECT_NEAR(m.coherence[i], 1.0, 1e-9);
+  }
+  EXPECT_LT(worstT, 1e-9);
+  EXPECT_LT(worstG, 1e-9);
+  // Without the drive input only T.
+  EXPECT_TRUE(freq::estimateRecorded(r, y, nullptr, T, opt).G.empty());
+}
