@@ -1,5 +1,6 @@
 // contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F]
 //                    [--measured prbs|chirp [--amplitude U]] [--quiet]
+// contourlab-cli bode CAPTURE.json --out DIR [--segment N] [--periodic] [--quiet]
 // The exact discrete loop of every axis (core/frequency/loop.h): DIR/frequency.json
 // (margins, crossover, bandwidth, K_v and more keys) and DIR/bode.csv (SPEC section 10,
 // docs/tuning.md "Frequency analysis"). Prints a table of the margins. --measured also
@@ -11,7 +12,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
+#include "capture/capture_file.h"
 #include "commands.h"
 #include "frequency/loop.h"
 #include "frequency/measure.h"
@@ -63,11 +66,107 @@ freq::LoopResponse measureAxis(const Scenario& s, int a, const std::string& kind
   return freq::estimateLoop(rec.w, rec.uc, rec.u, T, opt);
 }
 
+// bode CAPTURE.json: the response of a recording whose commanded position carries an
+// excitation (measure.h estimateRecorded): T commanded -> actual per axis, the plant
+// G (indirect, when the drive input was recorded), the coherence.
+int bodeCapture(const ParsedArgs& pa, std::shared_ptr<JsonDoc> doc) {
+  for (const char* o : {"--points", "--f-min-hz", "--measured", "--amplitude"})
+    if (pa.has(o)) throw argError(o, "applies to a scenario; a capture is measured as recorded");
+  const capture::LoadedCapture c = capture::readCaptureDoc(std::move(doc));
+  const capture::CaptureData& d = c.data;
+  const SourceLoc whole{c.fileName, 1, 1};
+  const double T = d.nominalT;
+  std::size_t segment = 64;
+  while (segment * 2 * 4 <= d.size()) segment *= 2;  // four segments at least
+  if (pa.has("--segment")) {
+    const double v = numberArg(pa, "--segment", 0, 16, 1e8);
+    if (std::floor(v) != v) throw argError("--segment", "'" + pa.value("--segment") + "' is not a whole number");
+    segment = static_cast<std::size_t>(v);
+  }
+  if (d.size() < 2 * segment)
+    throw InputError(whole, "the recording has " + std::to_string(d.size()) + " samples: too few for two segments of " +
+                                std::to_string(segment) + " (give --segment)");
+  freq::WelchOptions opt;
+  opt.segment = segment;
+  opt.overlap = pa.has("--periodic") ? 0 : segment / 2;
+  opt.hann = !pa.has("--periodic");
+  const char* names = "xyz";
+  std::vector<freq::RecordedResponse> resp;
+  Json j;
+  j["source"] = "capture";
+  j["capture"] = c.fileName;
+  j["sampling_time_s"] = T;
+  j["segment"] = segment;
+  j["window"] = opt.hann ? "hann, half overlap" : "rectangular (periodic excitation)";
+  for (int a = 0; a < d.naxes; ++a) {
+    resp.push_back(freq::estimateRecorded(d.ref[a], d.pos[a], d.hasU ? &d.u[a] : nullptr, T, opt));
+    const freq::RecordedResponse& m = resp.back();
+    // Bins the commanded motion excites (its power above 1e-6 of the strongest).
+    const double pmax = m.power.empty() ? 0.0 : *std::max_element(m.power.begin(), m.power.end());
+    std::size_t used = 0;
+    double coh = 0, bw = -1;
+    for (std::size_t k = 0; k < m.fHz.size(); ++k) {
+      if (!(m.power[k] > 1e-6 * pmax)) continue;
+      ++used;
+      coh += m.coherence[k];
+      if (bw < 0 && m.coherence[k] > 0.8 && std::abs(m.T[k]) < std::sqrt(0.5)) bw = m.fHz[k];
+    }
+    Json& ja = j["axes"][std::string(1, names[a])];
+    ja["excited_bins"] = used;
+    ja["mean_coherence"] = used ? coh / static_cast<double>(used) : 0.0;
+    ja["bandwidth_hz"] = bw > 0 ? Json(bw) : Json(nullptr);
+    ja["has_plant"] = d.hasU;
+  }
+  writeOutputsAtomically(pa.value("--out"), [&](const std::filesystem::path& dir) {
+    std::ofstream f(dir / "frequency.json");
+    f << j.dump(2) << "\n";
+    if (!f) throw InputError({pa.value("--out"), 0, 0}, "cannot write frequency.json");
+    std::ofstream mc(dir / "measured.csv");
+    mc.precision(9);
+    mc << "f_hz";
+    for (int a = 0; a < d.naxes; ++a) {
+      const char n = names[a];
+      mc << ',' << n << "_T_db," << n << "_T_deg";
+      if (d.hasU) mc << ',' << n << "_G_db," << n << "_G_deg";
+      mc << ',' << n << "_coherence";
+    }
+    mc << '\n';
+    auto db = [](std::complex<double> h) { return 20.0 * std::log10(std::abs(h)); };
+    auto deg = [](std::complex<double> h) { return std::arg(h) * 180.0 / std::numbers::pi; };
+    for (std::size_t k = 0; k < resp[0].fHz.size(); ++k) {
+      mc << resp[0].fHz[k];
+      for (const auto& m : resp) {
+        mc << ',' << db(m.T[k]) << ',' << deg(m.T[k]);
+        if (!m.G.empty()) mc << ',' << db(m.G[k]) << ',' << deg(m.G[k]);
+        mc << ',' << m.coherence[k];
+      }
+      mc << '\n';
+    }
+    if (!mc) throw InputError({pa.value("--out"), 0, 0}, "cannot write measured.csv");
+  });
+  if (!pa.has("--quiet")) {
+    std::cout << "capture " << c.name << ": " << d.size() << " samples at " << fmt(T * 1000.0, "%g") << " ms, segments of "
+              << segment << (opt.hann ? " (Hann, half overlap)" : " (rectangular)") << "\n";
+    for (int a = 0; a < d.naxes; ++a) {
+      const Json& ja = j["axes"][std::string(1, names[a])];
+      std::cout << names[a] << ": " << ja["excited_bins"].get<std::size_t>() << " excited bins, mean coherence "
+                << fmt(ja["mean_coherence"].get<double>(), "%.4f") << ", closed-loop -3 dB at "
+                << (ja["bandwidth_hz"].is_null() ? std::string("(not reached where coherent)")
+                                                 : fmt(ja["bandwidth_hz"].get<double>(), "%.3f") + " Hz")
+                << (d.hasU ? ", plant G from the drive input" : "") << "\n";
+    }
+    if (j["axes"]["x"]["mean_coherence"].get<double>() < 0.5)
+      std::cout << "low coherence: the commanded motion hardly excites the axes; record a chirp or PRBS on the setpoint\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmdBode(const Args& args) {
   ParsedArgs pa = parseArgs(args, {{"--out", true}, {"--points", true}, {"--f-min-hz", true}, {"--quiet", false},
-                                         {"--measured", true}, {"--amplitude", true}});
+                                         {"--measured", true}, {"--amplitude", true},
+                                         {"--segment", true}, {"--periodic", false}});
   if (pa.positional.size() != 1)
     return fail("usage: contourlab-cli bode SCENARIO.json --out DIR [--points N] [--f-min-hz F] "
                 "[--measured prbs|chirp [--amplitude U]] [--quiet]");
@@ -77,6 +176,10 @@ int cmdBode(const Args& args) {
   if (pa.has("--points") && std::floor(numberArg(pa, "--points", 400, 2, 100000)) != points)
     throw argError("--points", "'" + pa.value("--points") + "' is not a whole number");
   auto doc = JsonDoc::load(pa.positional[0]);
+  // A capture description (SPEC section 10) is measured as recorded.
+  if (doc->root().has("capture")) return bodeCapture(pa, doc);
+  if (pa.has("--segment") || pa.has("--periodic"))
+    throw argError(pa.has("--segment") ? "--segment" : "--periodic", "applies to a capture (CAPTURE.json)");
   io::LoadedScenario ls = io::readScenario(*doc);
   const JsonNode axes = doc->root().at("axes");
   const freq::FrequencyReport r = freq::analyseScenario(ls.scenario, &axes);

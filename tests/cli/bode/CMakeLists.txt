@@ -48,3 +48,19 @@ contourlab_cli_golden(NAME bode.measured_chirp ARGS bode ${c}/type1_p.json --out
          "frequency.json|/axes/y/measured_max_L_error_deg|0|1")
 contourlab_cli_golden(NAME bode.measured_bad ARGS bode ${c}/type1_p.json --out @OUT@/res --measured sine EXIT 2
   STDERR golden/measured_bad.err ABSENT res)
+
+# bode CAPTURE.json: a recording whose setpoint carries a periodic PRBS (order 8, four
+# periods in steady state, written by a script from y_k = a y_{k-1} + (1 - a) r_{k-1},
+# a = 0.9 / 0.8, with the drive input of the integrating plant b = 0.05). The -3 dB bins
+# of T = (1 - a) z^-1 / (1 - a z^-1), found by hand on the 255-sample grid: bin 5
+# (19.6078 Hz) and bin 10 (39.2157 Hz); coherence 1 (noise-free, periodic).
+contourlab_cli_golden(NAME bode.capture_excited ARGS bode ${c}/excited.json --out @OUT@ --periodic --segment 255
+  STDOUT golden/capture_excited.txt
+  VALUES "frequency.json|/axes/x/bandwidth_hz|19.6078431|1e-6"
+         "frequency.json|/axes/y/bandwidth_hz|39.2156863|1e-6"
+         "frequency.json|/axes/x/mean_coherence|1|1e-9"
+         "frequency.json|/axes/y/excited_bins|127|0")
+contourlab_cli_golden(NAME bode.capture_scenario_option ARGS bode ${c}/excited.json --out @OUT@/res --points 10 EXIT 2
+  STDERR golden/capture_scenario_option.err ABSENT res)
+contourlab_cli_golden(NAME bode.capture_option_on_scenario ARGS bode ${c}/type1_p.json --out @OUT@/res --segment 64 EXIT 2
+  STDERR golden/capture_option_on_scenario.err ABSENT res)
