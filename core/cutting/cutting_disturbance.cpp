@@ -88,9 +88,12 @@ CuttingDisturbance::CuttingDisturbance(const Source& src, const std::string& bas
     std::filesystem::path p(v.text("model"));
     if (p.is_relative() && !baseDir.empty()) p = std::filesystem::path(baseDir) / p;
     std::error_code ec;  // a name the system refuses is a located error too, not an escape
-    if (!std::filesystem::is_regular_file(p, ec))
-      src.fail("model", "model file '" + v.text("model") + "' " + (ec ? "cannot be opened: " + ec.message() : "not found") +
+    if (!std::filesystem::is_regular_file(p, ec)) {
+      // libstdc++ reports a missing file (or folder) through ec as well: that is "not found".
+      const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+      src.fail("model", "model file '" + v.text("model") + "' " + (missing ? "not found" : "cannot be opened: " + ec.message()) +
                             " (looked for " + p.string() + ")");
+    }
     model_ = cutting::loadModel(p.string());  // errors are located in the model file
   } else if (kt && kr) {
     fixed_ = Coefficients{v.get("kt_n_per_mm2"), v.get("kr")};

@@ -316,8 +316,10 @@ StudySpec readStudy(const JsonDoc& doc) {
   // The error_code form: a name the system refuses (too long, bad characters) is the
   // study's error, not a filesystem_error escaping as "internal error".
   std::error_code ec;
-  if (!std::filesystem::exists(baseFile, ec))
-    baseNode.fail("base scenario '" + baseFile + "' " + (ec ? "cannot be opened: " + ec.message() : "does not exist"));
+  if (!std::filesystem::exists(baseFile, ec)) {
+    const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+    baseNode.fail("base scenario '" + baseFile + "' " + (missing ? "does not exist" : "cannot be opened: " + ec.message()));
+  }
   spec.base = io::readScenarioFile(baseFile);
 
   if (root.has("compare_estimators")) {
