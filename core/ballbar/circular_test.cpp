@@ -129,7 +129,7 @@ std::unique_ptr<geo::Curve> circularTestArc(const CircularTestSpec& spec, int di
 CircularTestResult runCircularTest(const Scenario& s, const CircularTestSpec& spec, const SimOptions& opt) {
   CircularTestResult r;
   r.spec = spec;
-  r.feed = s.feed.get("rate_mm_s");
+  r.feed = s.feedParams().rate;
   SimOptions o = opt;
   o.recordTrace = true;
   const std::size_t nd = spec.directions.size();

@@ -9,22 +9,18 @@
 namespace cl::sim {
 
 motion::InterpolatorSettings interpolatorSettings(const Scenario& s) {
+  // The typed feed block (scenario.h FeedParams, bound to feedDesc()): no key or
+  // choice spelled a second time here.
+  const FeedParams f = s.feedParams();
   motion::InterpolatorSettings st;
-  const ParamValues& f = s.feed;
-  st.feed = f.get("rate_mm_s");
-  st.rapidFeed = f.get("rapid_mm_s");
-  const std::string& prof = f.text("profile");
-  st.limits.profile = prof == "trapezoid" ? motion::Profile::Trapezoid
-                      : prof == "scurve"  ? motion::Profile::SCurve
-                                          : motion::Profile::Constant;
-  st.limits.accel = f.get("accel_mm_s2");
-  st.limits.jerk = f.get("jerk_mm_s3");
-  const std::string& mode = f.text("interpolation");
-  st.mode = mode == "taylor1"   ? motion::StepMode::Taylor1
-            : mode == "taylor2" ? motion::StepMode::Taylor2
-                                : motion::StepMode::ArcLength;
-  st.chordTolerance = f.get("chord_tolerance_mm");
-  st.cornerStopDeg = f.get("corner_stop_deg");
+  st.feed = f.rate;
+  st.rapidFeed = f.rapid;
+  st.limits.profile = f.profile;
+  st.limits.accel = f.accel;
+  st.limits.jerk = f.jerk;
+  st.mode = f.interpolation;
+  st.chordTolerance = f.chordTolerance;
+  st.cornerStopDeg = f.cornerStopDeg;
   return st;
 }
 
@@ -50,7 +46,7 @@ void ReferenceStage::plan(const Scenario& s, const geo::Curve& path) {
     throw InputError({}, std::string("feed: ") + e.what());
   }
   length_ = stream_->length();
-  nSettle_ = settleCount(s.sim.get("settle_time_s"), T_);
+  nSettle_ = settleCount(s.simParams().settleTime, T_);
   knots_.clear();
   haveKnots_ = false;
   maxChord_ = 0;

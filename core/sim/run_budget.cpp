@@ -22,7 +22,7 @@ RunEstimate estimateRun(const Scenario& s, const ReferenceStage& ref, double byt
   RunEstimate e;
   e.settleSamples = static_cast<double>(ref.settleSamples());
   // The settle count saturates at 1e18 in the reference stage; take the exact ratio here.
-  const double settle = s.sim.get("settle_time_s") / s.T();
+  const double settle = s.simParams().settleTime / s.T();
   if (std::isfinite(settle) && settle > e.settleSamples) e.settleSamples = std::round(settle);
   e.knotSamples = ref.estimatedSamples() - static_cast<double>(ref.settleSamples());
   e.passes = std::max(1, s.iterations());
@@ -78,7 +78,7 @@ bool isFilePath(const Json& path) {
 // ordinary size (T 1 ms, the default feed, a 1 m path); the largest ratio wins.
 std::string blameReference(const Scenario& s, const RunEstimate& e) {
   const double T = s.T();
-  const double feed = s.feed.get("rate_mm_s");
+  const double feed = s.feedParams().rate;
   const ParamDesc* fd = feedDesc().find("rate_mm_s");
   const double normalFeed = fd ? fd->def : 10.0;
   const double tRatio = 1e-3 / T;

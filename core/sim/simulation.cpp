@@ -115,7 +115,7 @@ SimResult simulate(const Scenario& s, const geo::Curve& path, const SimOptions& 
   sim::TraceRecorder& recorder = w.recorder;
   SimResult res;
   Trace& rows = opt.recordTrace ? res.trace : w.rows;
-  const double divergence = s.sim.get("divergence_limit_mm");
+  const double divergence = s.simParams().divergenceLimit;
   const double perPass = std::max(1.0, estimate.knotSamples + estimate.settleSamples);
   double lastT = 0;
 
