@@ -22,8 +22,9 @@ TEST(PaperPresets, EveryPresetRunsAndItsPaperKeysExist) {
       EXPECT_GE(test::metric(m, it.key()), 0.0) << name << ": " << it.key();
   }
   // seed 001: 6, seed 002: 5, seed 000 (neuro, Tables 2-3: PID, 10 and 50 passes on line and
-  // circle, and the trained circle net under a cutting force of Fig. 8): 7.
-  EXPECT_EQ(n, 18);
+  // circle, and the trained circle net under a cutting force of Fig. 8): 7; seed 001 calibrated
+  // (the same six with the fitted drive gain, docs/reproduction.md): 6.
+  EXPECT_EQ(n, 24);
 }
 
 TEST(PaperPresets, StudiesExpandToTheirMatrices) {
