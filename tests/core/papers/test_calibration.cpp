@@ -150,3 +150,81 @@ TEST(Calibration, CalibratedStudiesExpand) {
     EXPECT_NE(spec.name.find("calibrated"), std::string::npos) << name;
   }
 }
+
+namespace {
+
+// Seed 000's PID rows (Tables 2-3) with the friction of Table 1 (f_c, f_s) scaled by x.
+study::CalibrationSpec seed000FrictionSpec() {
+  study::CalibrationSpec spec;
+  for (const char* n : {"seed000_table2_line_pid.json", "seed000_table3_circle_pid.json"}) {
+    io::LoadedScenario ls = io::readScenarioFile(test::paperFile(n));
+    study::CalibrationCase c{n, ls.scenario, ls.path, {}};
+    for (const char* key : {"contour_error.peak_mm", "contour_error.ise_mm2"})
+      c.targets.emplace_back(key, ls.scenario.paper["values"][key].get<double>());
+    spec.cases.push_back(c);
+  }
+  spec.apply = [](Scenario& s, double x) {
+    study::scaleAxisPlants("coulomb_n")(s, x);
+    study::scaleAxisPlants("static_n")(s, x);
+  };
+  spec.lo = 1e-4;
+  spec.hi = 1.0;
+  return spec;
+}
+
+}  // namespace
+
+TEST(Calibration, Seed000NoFrictionReadingReproducesTheCirclePidRow) {
+  // Fitting the friction's scale to the four PID numbers of Tables 2-3: the optimum
+  // (k_f = 0.08) is not identified (ln s.e. > 1: any friction below a tenth of Table 1's
+  // fits as well) and leaves the circle's peak 4.2 times the paper's, the line's ISE
+  // a fifth of it.
+  study::CalibrationSpec spec = seed000FrictionSpec();
+  study::CalibrationResult r = study::calibrate(spec);
+  const double literal = study::calibrationCost(spec, study::evaluateCalibration(spec, 1.0));
+  EXPECT_LT(r.value, 0.2);
+  EXPECT_GT(r.logStdError, 1.0);
+  EXPECT_LT(r.cost, literal / 3);  // literal 15.4, fitted 4.37
+  EXPECT_GT(r.cost, 3.0);
+  for (double x : {1e-4, 1e-2, 0.1, r.value}) {
+    const auto o = study::evaluateCalibration(spec, x);
+    const double circlePeak = o[1][0] / spec.cases[1].targets[0].second;
+    const double linePeak = o[0][0] / spec.cases[0].targets[0].second;
+    EXPECT_GT(circlePeak, 3.5) << x;
+    EXPECT_LT(circlePeak, 5.0) << x;
+    EXPECT_GT(linePeak, 1.0) << x;  // 1.1-1.17: the line's PID peak is reproduced
+    EXPECT_LT(linePeak, 1.25) << x;
+  }
+}
+
+TEST(Calibration, Seed000PaperEtaDoesNotLearnEvenWithoutFriction) {
+  // Friction read as gram-force (x 0.0098, practically none): the PID rows come closest
+  // to the paper, and eta = 0.05 still makes 10 passes worse than the PID alone, as the
+  // Routh bound of docs/neuro.md (which friction does not enter) says.
+  for (const char* path : {"line", "circle"}) {
+    const std::string base = std::string("seed000_table") + (path == std::string("line") ? "2_line" : "3_circle");
+    auto load = [&](const std::string& name) {
+      io::LoadedScenario ls = io::readScenarioFile(test::paperFile(name));
+      study::scaleAxisPlants("coulomb_n")(ls.scenario, 0.00980665);
+      study::scaleAxisPlants("static_n")(ls.scenario, 0.00980665);
+      return ls;
+    };
+    SimOptions opt;
+    opt.recordTrace = false;
+    io::LoadedScenario pid = load(base + "_pid.json");
+    const Metrics pidRun = simulate(pid.scenario, *pid.path, opt).metrics;
+    const double pidIse = pidRun.contour.ise;
+    io::LoadedScenario nn = load(base + "_nn10.json");
+    nn.scenario.contourController.values.set("eta", 0.05);
+    // The first pass oscillates: peak 5.2 mm (line), 13.3 mm (circle) against the
+    // PID's 0.11 / 0.30.
+    Scenario first = nn.scenario;
+    first.sim.set("iterations", 1);
+    EXPECT_GT(simulate(first, *nn.path, opt).metrics.contour.peak, 10.0 * pidRun.contour.peak) << path;
+    const double paperEta = simulate(nn.scenario, *nn.path, opt).metrics.contour.ise;
+    EXPECT_GT(paperEta, 3.0 * pidIse) << path;  // line 9.4 vs 0.66, circle 125 vs 15.2
+    nn.scenario.contourController.values.set("eta", 0.001);
+    const double oursEta = simulate(nn.scenario, *nn.path, opt).metrics.contour.ise;
+    EXPECT_LT(oursEta, paperEta / 3.0) << path;
+  }
+}
