@@ -115,6 +115,14 @@ TEST(Calibration, PredictsTableFourWithinAFactorOfFour) {
     EXPECT_LE(cal[i], lit[i] * 1.01) << i;
   }
   EXPECT_GT(lit[2], 20.0);
+  // And the paper's order of Table 4, in both columns: proposed < Koren < Chuang < Srinivasan.
+  Json m = test::runPreset("seed001_table4_parabola_estimators_calibrated.json");
+  for (const char* w : {"peak_diff_mm", "ise_diff_mm2"}) {
+    auto e = [&](const char* model) { return test::metric(m, std::string("estimators.") + model + "." + w); };
+    EXPECT_LT(e("knot_point"), e("circle")) << w;
+    EXPECT_LT(e("circle"), e("velocity")) << w;
+    EXPECT_LT(e("velocity"), e("tangent")) << w;
+  }
 }
 
 TEST(Calibration, LiteralCrossCouplingGainDivergesWithTheCalibratedAxes) {
