@@ -39,10 +39,18 @@ struct CellHash {
 class EndGrid {
  public:
   EndGrid(double cell) : cell_(cell) {}
-  Cell cellOf(const Vec3& q) const {
-    return {static_cast<long long>(std::floor(q.x() / cell_)), static_cast<long long>(std::floor(q.y() / cell_)),
-            static_cast<long long>(std::floor(q.z() / cell_))};
+  Cell cellOf(const Vec3& q) const { return {index(q.x()), index(q.y()), index(q.z())}; }
+  // The cell index, clamped to +-2^60 (a drawing's 1e61 mm over a 1e-6 mm cell does not
+  // fit a long long; converting it was undefined). The clamp is monotonic, so ends
+  // within tol of each other still land in the same or neighbouring cells, and the
+  // distance test below decides.
+  static long long clampIndex(double v) {
+    constexpr double kMax = 1152921504606846976.0;  // 2^60
+    if (!(v > -kMax)) return -(1LL << 60);
+    if (!(v < kMax)) return 1LL << 60;
+    return static_cast<long long>(v);
   }
+  long long index(double x) const { return clampIndex(std::floor(x / cell_)); }
   void add(const Vec3& q, int id) { cells_[cellOf(q)].push_back(id); }
   // The closest end (id) within tol of q whose piece is unused, or -1.
   template <class Pt, class Used>
