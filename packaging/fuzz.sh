@@ -47,6 +47,13 @@ for t in "${TARGETS[@]}"; do
   while IFS= read -r f; do
     [ -n "$f" ] && [ -f "$f" ] && [ "$(stat -c %s "$f")" -le "$MAX_LEN" ] && cp -n "$f" "$corpus/" 2>/dev/null || true
   done < "$BUILD/tests/fuzz/seeds_$t.txt"
+  # Earlier findings too: libFuzzer runs its corpus first, so each one is replayed
+  # under clang's full -fsanitize=undefined (float-cast-overflow included, which the
+  # GCC asan stage's replay does not check).
+  for f in "$ROOT/tests/fuzz/regressions/$t"/*; do
+    case "$f" in */README*) continue ;; esac
+    [ -f "$f" ] && cp -n "$f" "$corpus/" 2>/dev/null || true
+  done
   log="$BUILD/fuzz_$t.log"
   echo "fuzz: $t for ${SECONDS_PER_TARGET} s ($(ls "$corpus" | wc -l) corpus inputs)"
   rc=0
