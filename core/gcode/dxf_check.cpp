@@ -61,6 +61,15 @@ void checkDxfText(const std::string& path, const std::string& text) {
     ++line;
     return true;
   };
+  // dxflib sizes its arrays from the counts an entity declares (LWPOLYLINE 90
+  // vertices, SPLINE 72 knots / 73 control points / 74 fit points, LEADER 76
+  // vertices) before it reads them: a declared 2e13 vertices was a 2 GB allocation.
+  // Each counted item takes at least one group (two lines), so a count above half
+  // the file's lines is a lie, refused here with its place.
+  std::size_t lines = 1;
+  for (char ch : text) lines += ch == '\n';
+  const long long maxCount = static_cast<long long>(lines / 2);
+  std::string entity;
   std::string_view codeLine, valueLine;
   while (next(codeLine)) {
     std::size_t lead = 0;
@@ -80,6 +89,19 @@ void checkDxfText(const std::string& path, const std::string& text) {
       fail(line, static_cast<int>(lead) + 1,
            "bad integer '" + std::string(value.substr(0, 40)) + "' for DXF group code " + std::to_string(c));
     if (c == 0 && value == "EOF") return;
+    if (c == 0) entity = std::string(value.substr(0, 16));
+    const bool counted = (entity == "LWPOLYLINE" && c == 90) || (entity == "SPLINE" && c >= 72 && c <= 74) ||
+                         (entity == "LEADER" && c == 76);
+    if (counted) {
+      long long n = 0;
+      std::string_view v = value;
+      if (!v.empty() && v[0] == '+') v.remove_prefix(1);
+      std::from_chars(v.data(), v.data() + v.size(), n);
+      if (n < 0 || n > maxCount)
+        fail(line, static_cast<int>(lead) + 1,
+             entity + " declares " + std::string(value.substr(0, 24)) + " items (group code " + std::to_string(c) +
+                 ") but the file has only " + std::to_string(lines) + " lines");
+    }
   }
   fail(line, 1, "truncated DXF: the file ends without '0 / EOF'");
 }
