@@ -1,5 +1,6 @@
 #include "gcode/dxf_check.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -88,7 +89,18 @@ void checkDxfText(const std::string& path, const std::string& text) {
     if (intCode(c) && !isInt(value))
       fail(line, static_cast<int>(lead) + 1,
            "bad integer '" + std::string(value.substr(0, 40)) + "' for DXF group code " + std::to_string(c));
-    if (c == 0 && value == "EOF") return;
+    if (c == 0 && value == "EOF") {
+      // dxflib reads on past EOF to the end of the file, unchecked (a SPLINE there
+      // once declared 8.9e18 control points): after EOF only padding may follow
+      // (blank lines, NUL, DOS ^Z).
+      for (std::size_t i = std::min(pos, text.size()); i < text.size(); ++i) {
+        const char ch = text[i];
+        if (ch == '\n') ++line;
+        if (ch != '\n' && ch != '\r' && ch != ' ' && ch != '\t' && ch != '\0' && ch != '\x1a')
+          fail(line + 1, 1, "text after '0 / EOF': the drawing ends at EOF (line " + std::to_string(line) + ")");
+      }
+      return;
+    }
     if (c == 0) entity = std::string(value.substr(0, 16));
     const bool counted = (entity == "LWPOLYLINE" && c == 90) || (entity == "SPLINE" && c >= 72 && c <= 74) ||
                          (entity == "LEADER" && c == 76);
