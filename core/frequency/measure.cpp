@@ -84,23 +84,19 @@ RecordedResponse estimateRecorded(const std::vector<double>& r, const std::vecto
     for (std::size_t i = 0; i < v.size(); ++i) c[i] = v[i] - m;
     return c;
   };
+  // T is the H1 estimate r -> y; G = S_ry / S_ru = T / H1(r -> u).
   const std::vector<double> rc = centred(r);
-  const CrossSpectrum cy = crossSpectrum(rc, centred(y), T, opt);
+  const Response ty = estimateTransfer(rc, centred(y), T, opt);
   RecordedResponse out;
-  out.fHz = cy.fHz;
-  const std::size_t m = out.fHz.size();
-  out.T.resize(m);
-  out.coherence.resize(m);
-  out.power = cy.sxx;
-  for (std::size_t k = 0; k < m; ++k) {
-    out.T[k] = cy.sxx[k] > 0 ? cy.sxy[k] / cy.sxx[k] : cplx(0.0);
-    const double d = cy.sxx[k] * cy.syy[k];
-    out.coherence[k] = d > 0 ? std::norm(cy.sxy[k]) / d : 0.0;
-  }
+  out.fHz = ty.fHz;
+  out.T = ty.H;
+  out.coherence = ty.coherence;
+  out.power = ty.power;
   if (u) {
-    const CrossSpectrum cu = crossSpectrum(rc, centred(*u), T, opt);
-    out.G.resize(m);
-    for (std::size_t k = 0; k < m; ++k) out.G[k] = std::abs(cu.sxy[k]) > 0 ? cy.sxy[k] / cu.sxy[k] : cplx(0.0);
+    const Response tu = estimateTransfer(rc, centred(*u), T, opt);
+    out.G.resize(out.fHz.size());
+    for (std::size_t k = 0; k < out.G.size(); ++k)
+      out.G[k] = std::abs(tu.H[k]) > 0 ? out.T[k] / tu.H[k] : cplx(0.0);
   }
   return out;
 }

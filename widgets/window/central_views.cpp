@@ -117,7 +117,7 @@ QWidget* CentralViews::makeXyPage() {
   label->setToolTip("Contour-error magnification M of the XY and 3-D views");
   magSlider_ = new QSlider(Qt::Horizontal, page);
   magSlider_->setRange(0, kMagSteps);
-  // Never a stub: a log scale over four decades needs room to be set by hand.
+  // Always a real editor: a log scale over four decades needs room to be set by hand.
   magSlider_->setMinimumWidth(140);
   magSlider_->setToolTip("The actual path is drawn at nearest + M (actual - nearest): only the contour "
                          "error is magnified, the reference keeps its true scale (log scale, 1 ... 10000)");
